@@ -1,0 +1,131 @@
+"""Command-line interface: ``python -m urban_ground <command> ...``.
+
+Commands print their results to stdout and a one-line message to stderr on a user error
+(exit code 2). Progress goes to stderr. No traceback reaches the user unless
+``URBAN_GROUND_DEBUG=1`` is set.
+"""
+import argparse
+import json
+import logging
+import os
+import sys
+
+__all__ = ["main", "build_parser"]
+
+log = logging.getLogger("urban_ground")
+
+
+class _Progress:
+    """Prints a progress bar to stderr when it is a terminal, else nothing."""
+
+    def __init__(self, label):
+        self.label = label
+        self.tty = sys.stderr.isatty()
+        self.last = -1
+
+    def __call__(self, fraction):
+        pct = int(100 * fraction)
+        if self.tty and pct != self.last:
+            self.last = pct
+            sys.stderr.write(f"\r{self.label}: {pct:3d} %")
+            if pct >= 100:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _cmd_sample(args):
+    from .core.synthetic import ScannerConfig, generate_scene, write_scene
+
+    scanner = ScannerConfig(angular_step_deg=args.angular_step_deg)
+    scene = generate_scene(args.type, seed=args.seed, length_m=args.length_m, scanner=scanner,
+                           progress=_Progress("scanning"))
+    paths = write_scene(scene, args.output_dir)
+    counts = scene.class_counts()
+    print(f"Sample scene '{args.type}' (seed {args.seed}): {scene.n_points} points, "
+          f"{len(scene.objects['stairs'])} staircases, {len(scene.objects['ramps'])} ramps, "
+          f"{len(scene.objects['curbs'])} curbs")
+    for name, n in sorted(counts.items(), key=lambda kv: -kv[1]):
+        print(f"  {name:9s} {n:9d}  {100.0 * n / scene.n_points:6.2f} %")
+    for key, path in paths.items():
+        print(f"{key:10s} {os.path.abspath(path)}")
+    return 0
+
+
+def _cmd_info(args):
+    from .core.io import read_cloud
+
+    cloud = read_cloud(args.input)
+    las = cloud.las
+    xyz = cloud.absolute_xyz()
+    info = {
+        "file": os.path.abspath(args.input),
+        "points": cloud.n_points,
+        "las_version": str(las.header.version),
+        "point_format": cloud.point_format,
+        "dimensions": list(las.point_format.dimension_names),
+        "extra_dimensions": list(las.point_format.extra_dimension_names),
+        "crs": cloud.crs_wkt.split('"')[1] if cloud.crs_wkt and '"' in cloud.crs_wkt else None,
+        "min": xyz.min(axis=0).round(3).tolist(),
+        "max": xyz.max(axis=0).round(3).tolist(),
+    }
+    if args.json:
+        print(json.dumps(info, indent=1))
+    else:
+        for key, val in info.items():
+            print(f"{key:17s} {val}")
+    return 0
+
+
+def build_parser():
+    from .core.synthetic.scenes import SCENE_KINDS
+
+    parser = argparse.ArgumentParser(
+        prog="python -m urban_ground",
+        description="Urban Ground: accessibility maps from mobile laser scans of streets.")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log details to stderr")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("sample", help="generate a synthetic MLS street scene with ground truth",
+                       description="Generate a synthetic mobile-laser-scan street scene: scene.laz, "
+                                   "trajectory.csv, truth.laz (true classes) and objects.json.")
+    p.add_argument("--type", default="street", choices=sorted(SCENE_KINDS),
+                   help="scene kind: " + "; ".join(f"{k}: {v}" for k, v in SCENE_KINDS.items()))
+    p.add_argument("--seed", type=int, default=1, help="random seed (same seed, same scene; default 1)")
+    p.add_argument("--length-m", type=float, default=100.0,
+                   help="street length in metres, 20-2000 (default 100: about 1.3 M points)")
+    p.add_argument("--angular-step-deg", type=float, default=0.5,
+                   help="angle between two laser pulses of a profile, degrees (default 0.5); "
+                        "larger gives fewer points")
+    p.add_argument("--output-dir", required=True, help="folder for the scene's files (created if missing)")
+    p.set_defaults(func=_cmd_sample)
+
+    p = sub.add_parser("info", help="describe a LAS/LAZ file (points, format, dimensions, CRS, extent)")
+    p.add_argument("input", help="LAS or LAZ file")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_cmd_info)
+    return parser
+
+
+def main(argv=None):
+    """Run the CLI; return the process exit code (0 ok, 2 user error, 130 interrupted)."""
+    from .core.errors import Cancelled, UrbanGroundError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
+                        format="%(levelname)s: %(message)s")
+    if not args.verbose:  # laspy logs decoder failures that the error message already explains
+        logging.getLogger("laspy").setLevel(logging.CRITICAL)
+    try:
+        return args.func(args)
+    except Cancelled:
+        print("urban_ground: cancelled", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print("\nurban_ground: interrupted; no output was left half-written", file=sys.stderr)
+        return 130
+    except UrbanGroundError as exc:
+        if os.environ.get("URBAN_GROUND_DEBUG"):
+            raise
+        print(f"urban_ground: error: {exc}", file=sys.stderr)
+        return 2

@@ -1,0 +1,29 @@
+"""One exception hierarchy for every user-facing failure.
+
+Every error the pipeline raises on purpose derives from :class:`UrbanGroundError`; its
+message is one line that says what is wrong and what to do. The CLI prints it and exits
+with code 2; the Processing algorithms turn it into a ``QgsProcessingException``.
+Anything else that escapes is a bug.
+"""
+
+__all__ = ["UrbanGroundError", "InputError", "OutputError", "DependencyError", "Cancelled"]
+
+
+class UrbanGroundError(Exception):
+    """Base class of the errors a user can act on."""
+
+
+class InputError(UrbanGroundError, ValueError):
+    """An input file or parameter is missing, unreadable or out of range."""
+
+
+class OutputError(UrbanGroundError, OSError):
+    """An output cannot be written where it was asked for."""
+
+
+class DependencyError(UrbanGroundError, ImportError):
+    """A required Python package is missing."""
+
+
+class Cancelled(UrbanGroundError):
+    """The user cancelled; raised from a progress callback and not reported as a failure."""

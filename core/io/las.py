@@ -1,0 +1,325 @@
+"""LAS/LAZ input and output with laspy.
+
+Reading keeps every dimension of the file (extra bytes included) in a ``laspy.LasData``
+and gives the coordinates as float64 *relative to a local origin*: UTM coordinates
+(~5e5 m, ~4.7e6 m) lose millimetres in float32 and make PCA ill-conditioned, so every
+computation works in the local frame and only I/O sees absolute coordinates.
+
+Writing produces LAS 1.4 in point formats 6-10 (METHOD.md section 2: class codes above
+31 need the 8-bit classification of those formats), with exactly the input points, in
+input order, every input dimension carried over, plus ``classification`` and the extra
+dimension ``region``.
+"""
+import dataclasses
+import logging
+import os
+
+import laspy
+import numpy as np
+
+from ..errors import InputError, OutputError
+from .atomic import atomic_output, check_output_path
+
+__all__ = ["PointCloud", "read_cloud", "read_header", "write_classified", "iter_chunks",
+           "OUTPUT_POINT_FORMAT", "REGION_DIMENSION", "ORIGINAL_CLASS_DIMENSION"]
+
+log = logging.getLogger(__name__)
+
+#: input point format -> output point format (METHOD.md section 2)
+OUTPUT_POINT_FORMAT = {0: 6, 1: 6, 2: 7, 3: 7, 4: 9, 5: 10, 6: 6, 7: 7, 8: 8, 9: 9, 10: 10}
+REGION_DIMENSION = "region"
+#: the input's own classification, kept when Urban Ground writes its classes over it
+ORIGINAL_CLASS_DIMENSION = "original_classification"
+#: LAS 1.4 stores scan angles in steps of 0.006 degrees; formats 0-5 in whole degrees
+_SCAN_ANGLE_STEP_DEG = 0.006
+_LAS_SUFFIXES = (".las", ".laz")
+
+
+@dataclasses.dataclass
+class PointCloud:
+    """A point cloud as read: all dimensions, local coordinates and CRS.
+
+    Attributes
+    ----------
+    las : laspy.LasData
+        Every point record and header field of the file.
+    origin : ndarray, shape (3,), float64
+        Absolute coordinates of the local origin.
+    xyz : ndarray, shape (N, 3), float64
+        Point coordinates relative to ``origin``, in metres.
+    crs_wkt : str or None
+        WKT of the coordinate reference system, when the file records one.
+    path : str or None
+        File the cloud was read from.
+    """
+
+    las: laspy.LasData
+    origin: np.ndarray
+    xyz: np.ndarray
+    crs_wkt: str | None = None
+    path: str | None = None
+
+    @property
+    def n_points(self):
+        return len(self.xyz)
+
+    @property
+    def point_format(self):
+        return self.las.header.point_format.id
+
+    @property
+    def crs_is_geographic(self):
+        """True when the CRS is in degrees (the pipeline needs metres)."""
+        crs = _crs_from_wkt(self.crs_wkt)
+        return bool(crs is not None and crs.is_geographic)
+
+    def absolute_xyz(self):
+        """Return absolute coordinates, shape (N, 3), float64."""
+        return self.xyz + self.origin
+
+
+def _check_input_file(path):
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise InputError(f"Input '{path}' does not exist; check the path.")
+    if os.path.isdir(path):
+        raise InputError(f"Input '{path}' is a folder; give a .las or .laz file.")
+    if not os.access(path, os.R_OK):
+        raise InputError(f"Input '{path}' is not readable; check its permissions.")
+    if os.path.getsize(path) == 0:
+        raise InputError(f"Input '{path}' is an empty file (0 bytes); give a LAS/LAZ point cloud.")
+    return path
+
+
+def _not_las(path, exc):
+    reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    return InputError(f"Input '{path}' is not a readable LAS/LAZ file ({reason}); "
+                      f"give a LAS 1.2-1.4 or LAZ point cloud.")
+
+
+def read_header(path):
+    """Read only the header of a LAS/LAZ file (cheap: no points are decoded)."""
+    path = _check_input_file(path)
+    try:
+        with laspy.open(path) as reader:
+            return reader.header
+    except (laspy.errors.LaspyException, OSError, ValueError, EOFError) as exc:
+        raise _not_las(path, exc) from exc
+
+
+def _crs_from_wkt(wkt):
+    if not wkt:
+        return None
+    try:
+        import pyproj
+
+        return pyproj.CRS.from_wkt(wkt)
+    except Exception:  # an unparsable CRS record is reported, not fatal
+        return None
+
+
+def _header_crs_wkt(header, path):
+    try:
+        crs = header.parse_crs()
+    except Exception as exc:  # pyproj missing or a malformed GeoTIFF/WKT record
+        log.warning("%s: CRS record present but unreadable (%s); continuing without CRS", path, exc)
+        return None
+    return crs.to_wkt() if crs is not None else None
+
+
+def _local_origin(header):
+    """Origin of the local frame: the header's minimum, rounded down to whole metres."""
+    mins = np.asarray(header.mins, dtype=np.float64)
+    if not np.all(np.isfinite(mins)):
+        mins = np.asarray(header.offsets, dtype=np.float64)
+    return np.floor(mins)
+
+
+def _local_xyz(points, header, origin):
+    """Scaled coordinates minus *origin*, in float64, from the integer records."""
+    scales = np.asarray(header.scales, dtype=np.float64)
+    shift = np.asarray(header.offsets, dtype=np.float64) - origin
+    xyz = np.empty((len(points), 3), dtype=np.float64)
+    for axis, name in enumerate("XYZ"):
+        xyz[:, axis] = np.asarray(points[name], dtype=np.float64) * scales[axis] + shift[axis]
+    return xyz
+
+
+def read_cloud(path):
+    """Read a LAS/LAZ file with every dimension.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        LAS 1.0-1.4 or LAZ file, point formats 0-10.
+
+    Returns
+    -------
+    PointCloud
+
+    Raises
+    ------
+    InputError
+        The file is missing, empty, not LAS/LAZ, truncated, or holds no points.
+    """
+    header = read_header(path)
+    expected = header.point_count
+    if expected == 0:
+        raise InputError(f"Input '{path}' holds no points (its header says 0); give a cloud with points.")
+    try:
+        with laspy.open(path) as reader:
+            las = reader.read()
+    except (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError) as exc:
+        # the header was fine, so the point data is what is broken
+        kind = "LAZ" if header.are_points_compressed else "LAS"
+        raise InputError(f"Input '{path}' is a damaged or truncated {kind} file ({exc}); "
+                         f"copy or export it again.") from exc
+    if len(las.points) != expected:
+        raise InputError(f"Input '{path}' is truncated or its header is wrong: the header "
+                         f"says {expected} points, the file holds {len(las.points)}; "
+                         f"copy or export it again.")
+    origin = _local_origin(las.header)
+    xyz = _local_xyz(las.points, las.header, origin)
+    return PointCloud(las=las, origin=origin, xyz=xyz, crs_wkt=_header_crs_wkt(las.header, path),
+                      path=path)
+
+
+def iter_chunks(path, chunk_points=1_000_000):
+    """Yield ``(start, points)`` for consecutive chunks of a LAS/LAZ file.
+
+    Memory stays bounded by *chunk_points* whatever the file size.
+
+    Parameters
+    ----------
+    path : str
+    chunk_points : int
+        Points per chunk, > 0.
+
+    Yields
+    ------
+    start : int
+        Index of the chunk's first point in the file.
+    points : laspy.ScaleAwarePointRecord
+    """
+    if chunk_points <= 0:
+        raise ValueError(f"chunk_points must be > 0, got {chunk_points}")
+    path = _check_input_file(path)
+    try:
+        with laspy.open(path) as reader:
+            start = 0
+            for points in reader.chunk_iterator(chunk_points):
+                yield start, points
+                start += len(points)
+    except (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError) as exc:
+        raise _not_las(path, exc) from exc
+
+
+def _extra_params(las):
+    """ExtraBytesParams that recreate the input's extra dimensions."""
+    params = []
+    for dim in las.point_format.extra_dimensions:
+        params.append(laspy.ExtraBytesParams(
+            name=dim.name, type=dim.dtype, description=dim.description or "",
+            offsets=dim.offsets, scales=dim.scales))
+    return params
+
+
+def _output_header(cloud, point_format_id, extra):
+    src = cloud.las.header
+    header = laspy.LasHeader(point_format=point_format_id, version="1.4")
+    header.offsets = src.offsets
+    header.scales = src.scales
+    header.file_source_id = src.file_source_id
+    header.uuid = src.uuid
+    header.system_identifier = src.system_identifier
+    header.generating_software = "Urban Ground"
+    # Carry every VLR but the ones laspy rebuilds (extra bytes) and, for formats 6-10,
+    # the GeoTIFF keys, which LAS 1.4 replaces by a WKT record written below.
+    geotiff_ids = {34735, 34736, 34737}
+    crs = _crs_from_wkt(cloud.crs_wkt)
+    for vlr in src.vlrs:
+        if vlr.user_id == "LASF_Spec" and vlr.record_id == 4:
+            continue
+        if crs is not None and vlr.user_id == "LASF_Projection" and vlr.record_id in geotiff_ids | {2112}:
+            continue
+        header.vlrs.append(vlr)
+    if crs is not None:
+        header.add_crs(crs)
+    for param in extra:
+        header.add_extra_dim(param)
+    return header
+
+
+def write_classified(path, cloud, classification, region, overwrite=True):
+    """Write the classified cloud: every input point, in order, every dimension.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Output ``.las`` or ``.laz`` file (never the input file).
+    cloud : PointCloud
+        The cloud as read by :func:`read_cloud`.
+    classification : array_like, shape (N,), integer 0-255
+        Class code of each point (METHOD.md section 2).
+    region : array_like, shape (N,), int32
+        Region id of each point (-1: in no region).
+    overwrite : bool
+        Whether an existing output may be replaced.
+
+    Notes
+    -----
+    Point formats 0-5 become 6-10 (0, 1 -> 6; 2, 3 -> 7; 4 -> 9; 5 -> 10). Their
+    ``scan_angle_rank`` (whole degrees) becomes ``scan_angle`` (0.006 degree steps). The
+    input's classification, when it has one, is kept in the extra dimension
+    ``original_classification``. The file appears only once written whole.
+    """
+    path = os.fspath(path)
+    if not path.lower().endswith(_LAS_SUFFIXES):
+        raise OutputError(f"Output '{path}' must end in .las or .laz.")
+    check_output_path(path, inputs=[cloud.path], overwrite=overwrite)
+    n = cloud.n_points
+    classification = np.asarray(classification)
+    region = np.asarray(region)
+    if classification.shape != (n,) or region.shape != (n,):
+        raise ValueError(f"classification and region must have shape ({n},), got "
+                         f"{classification.shape} and {region.shape}")
+    if classification.min(initial=0) < 0 or classification.max(initial=0) > 255:
+        raise ValueError("classification codes must be in 0..255")
+
+    src = cloud.las
+    src_format = src.header.point_format.id
+    out_format = OUTPUT_POINT_FORMAT[src_format]
+    src_extra = _extra_params(src)
+    extra_names = {p.name for p in src_extra}
+    extra = list(src_extra)
+    keep_original = (ORIGINAL_CLASS_DIMENSION not in extra_names
+                     and np.any(np.asarray(src.classification) != 0))
+    if keep_original:
+        extra.append(laspy.ExtraBytesParams(
+            name=ORIGINAL_CLASS_DIMENSION, type=np.uint8,
+            description="classification before Urban Ground"))
+    if REGION_DIMENSION not in extra_names:
+        extra.append(laspy.ExtraBytesParams(
+            name=REGION_DIMENSION, type=np.int32, description="Urban Ground region id"))
+
+    out = laspy.LasData(_output_header(cloud, out_format, extra))
+    out.points = laspy.ScaleAwarePointRecord.zeros(n, header=out.header)
+    out_dims = set(out.point_format.dimension_names)
+    for name in src.point_format.dimension_names:
+        if name in out_dims:
+            out[name] = src[name]
+    if "scan_angle_rank" in src.point_format.dimension_names:
+        out.scan_angle = np.round(np.asarray(src.scan_angle_rank, dtype=np.float64)
+                                  / _SCAN_ANGLE_STEP_DEG).astype(np.int16)
+    if keep_original:
+        out[ORIGINAL_CLASS_DIMENSION] = np.asarray(src.classification, dtype=np.uint8)
+    out.classification = classification.astype(np.uint8)
+    out[REGION_DIMENSION] = region.astype(np.int32)
+    if getattr(src, "evlrs", None):
+        out.evlrs = list(src.evlrs)
+    with atomic_output(path) as tmp:
+        try:
+            out.write(tmp, do_compress=path.lower().endswith(".laz"))
+        except (OSError, laspy.errors.LaspyException) as exc:
+            raise OutputError(f"Could not write '{path}': {exc}") from exc
+    return path

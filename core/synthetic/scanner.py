@@ -1,0 +1,172 @@
+"""Simulated mobile laser scanner: profile scanners on a vehicle, cast with open3d.
+
+Two scanner heads in the usual "X" layout of MLS systems (Lynx, VMX): each sweeps a
+full circle in a vertical plane whose normal is the driving direction turned by
++/- ``head_yaw_deg``, so faces that look along the street are hit too. Rays are cast
+against the labelled scene mesh with ``open3d.t.geometry.RaycastingScene``; density
+therefore falls with range and objects occlude what is behind them, as in real scans.
+"""
+import dataclasses
+
+import numpy as np
+
+__all__ = ["ScannerConfig", "ScanResult", "scan"]
+
+
+@dataclasses.dataclass
+class ScannerConfig:
+    """Parameters of the simulated MLS system.
+
+    Attributes
+    ----------
+    speed_mps : float
+        Vehicle speed, m/s.
+    line_rate_hz : float
+        Profiles per second per head.
+    angular_step_deg : float
+        Angle between two pulses of one profile, degrees.
+    head_yaw_deg : float
+        Yaw of each head's scanning plane from the cross-track plane, degrees.
+    max_range_m, min_range_m : float
+        Returns beyond / before these ranges are dropped.
+    range_noise_m : float
+        Standard deviation of the range error at 0 m.
+    range_noise_per_m : float
+        Added standard deviation per metre of range.
+    """
+
+    speed_mps: float = 6.0
+    line_rate_hz: float = 80.0
+    angular_step_deg: float = 0.5
+    head_yaw_deg: float = 30.0
+    max_range_m: float = 50.0
+    min_range_m: float = 1.0
+    range_noise_m: float = 0.004
+    range_noise_per_m: float = 0.0002
+
+
+@dataclasses.dataclass
+class ScanResult:
+    """Hits of a scan, in the scene frame.
+
+    Attributes
+    ----------
+    xyz : ndarray (N, 3) float64
+    triangle : ndarray (N,) int64, hit triangle index
+    gps_time : ndarray (N,) float64
+    range_m : ndarray (N,) float32
+    incidence_cos : ndarray (N,) float32, |cos| of the angle between ray and surface normal
+    scan_angle_deg : ndarray (N,) float32, angle of the pulse from straight down
+    head : ndarray (N,) uint8, 1 or 2
+    trajectory_time, trajectory_xyz : the scanner positions, (M,), (M, 3)
+    """
+
+    xyz: np.ndarray
+    triangle: np.ndarray
+    gps_time: np.ndarray
+    range_m: np.ndarray
+    incidence_cos: np.ndarray
+    scan_angle_deg: np.ndarray
+    head: np.ndarray
+    trajectory_time: np.ndarray
+    trajectory_xyz: np.ndarray
+
+
+def _positions(path_xyz, spacing_m):
+    """Resample a polyline (K, 3) at arc-length steps of *spacing_m*; also the tangents."""
+    seg = np.diff(path_xyz, axis=0)
+    seg_len = np.linalg.norm(seg[:, :2], axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg_len)])
+    stations = np.arange(0.0, s[-1] + 1e-9, spacing_m)
+    pos = np.column_stack([np.interp(stations, s, path_xyz[:, k]) for k in range(3)])
+    seg_idx = np.clip(np.searchsorted(s, stations, side="right") - 1, 0, len(seg) - 1)
+    tangent = seg[seg_idx, :2] / seg_len[seg_idx, None]
+    return stations, pos, tangent
+
+
+def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
+         batch_rays=2_000_000, progress=None):
+    """Scan a mesh from a vehicle driving along *path_xyz*.
+
+    Parameters
+    ----------
+    vertices : ndarray (V, 3) float64
+    triangles : ndarray (T, 3) int
+    path_xyz : ndarray (K, 3)
+        Polyline of scanner positions (the trajectory), scene frame.
+    config : ScannerConfig, optional
+    rng : numpy.random.Generator, optional
+        Source of the range noise.
+    start_time_s : float
+        GPS time of the first profile.
+    batch_rays : int
+        Rays cast per call (bounds memory).
+    progress : callable(float), optional
+        Called with the fraction done, 0-1.
+
+    Returns
+    -------
+    ScanResult
+    """
+    import open3d as o3d
+
+    config = config or ScannerConfig()
+    rng = np.random.default_rng() if rng is None else rng
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                        o3d.core.Tensor(triangles.astype(np.uint32)))
+
+    spacing = config.speed_mps / config.line_rate_hz
+    stations, pos, tangent = _positions(np.asarray(path_xyz, dtype=np.float64), spacing)
+    times = start_time_s + stations / config.speed_mps
+    # Pulse angle theta measured in the scanning plane from straight down (0) through
+    # the right side (+90) and up (180); one full turn per profile.
+    theta = np.radians(np.arange(-180.0, 180.0, config.angular_step_deg))
+    n_theta = len(theta)
+    right = np.column_stack([tangent[:, 1], -tangent[:, 0]])
+
+    chunks = {k: [] for k in ("xyz", "tri", "time", "range", "cos", "angle", "head")}
+    profiles_per_batch = max(1, batch_rays // n_theta)
+    total = 2 * len(pos)
+    done = 0
+    for head, yaw_sign in ((1, 1.0), (2, -1.0)):
+        yaw = np.radians(config.head_yaw_deg) * yaw_sign
+        # lateral axis of the scanning plane: 'right' turned by the yaw about z
+        lat = (right * np.cos(yaw)[None] + tangent * np.sin(yaw)[None])
+        for start in range(0, len(pos), profiles_per_batch):
+            sl = slice(start, start + profiles_per_batch)
+            p, la, t0 = pos[sl], lat[sl], times[sl]
+            m = len(p)
+            dirs = np.empty((m, n_theta, 3))
+            dirs[..., 0] = la[:, None, 0] * np.sin(theta)[None]
+            dirs[..., 1] = la[:, None, 1] * np.sin(theta)[None]
+            dirs[..., 2] = -np.cos(theta)[None]
+            origins = np.broadcast_to(p[:, None, :], dirs.shape)
+            rays = np.concatenate([origins, dirs], axis=2).reshape(-1, 6).astype(np.float32)
+            ans = scene.cast_rays(o3d.core.Tensor(rays))
+            t_hit = ans["t_hit"].numpy()
+            ok = np.isfinite(t_hit) & (t_hit >= config.min_range_m) & (t_hit <= config.max_range_m)
+            idx = np.flatnonzero(ok)
+            rng_m = t_hit[idx].astype(np.float64)
+            noisy = rng_m + rng.normal(0.0, 1.0, len(idx)) * (config.range_noise_m + config.range_noise_per_m * rng_m)
+            d = dirs.reshape(-1, 3)[idx]
+            o = origins.reshape(-1, 3)[idx]
+            normals = ans["primitive_normals"].numpy()[idx]
+            chunks["xyz"].append(o + d * noisy[:, None])
+            chunks["tri"].append(ans["primitive_ids"].numpy()[idx].astype(np.int64))
+            profile = idx // n_theta
+            pulse = idx % n_theta
+            chunks["time"].append(t0[profile] + (pulse / n_theta) / config.line_rate_hz)
+            chunks["range"].append(rng_m.astype(np.float32))
+            chunks["cos"].append(np.abs(np.einsum("ij,ij->i", normals, d)).astype(np.float32))
+            chunks["angle"].append(np.degrees(theta[pulse]).astype(np.float32))
+            chunks["head"].append(np.full(len(idx), head, dtype=np.uint8))
+            done += m
+            if progress is not None:
+                progress(done / total)
+    cat = {k: np.concatenate(v) for k, v in chunks.items()}
+    order = np.argsort(cat["time"], kind="stable")  # points in acquisition order, as in real files
+    return ScanResult(xyz=cat["xyz"][order], triangle=cat["tri"][order], gps_time=cat["time"][order],
+                      range_m=cat["range"][order], incidence_cos=cat["cos"][order],
+                      scan_angle_deg=cat["angle"][order], head=cat["head"][order],
+                      trajectory_time=times, trajectory_xyz=pos)

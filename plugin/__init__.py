@@ -1,0 +1,1 @@
+"""Desktop glue: the plugin object QGIS loads (menus, provider registration)."""

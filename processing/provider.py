@@ -1,0 +1,37 @@
+"""The ``urbanground`` Processing provider."""
+import os
+
+from qgis.core import QgsProcessingProvider
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
+
+__all__ = ["UrbanGroundProvider", "ICON_PATH"]
+
+ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icons", "urban_ground.svg")
+
+
+class UrbanGroundProvider(QgsProcessingProvider):
+    def id(self):
+        return "urbanground"
+
+    def name(self):
+        return QCoreApplication.translate("UrbanGroundProvider", "Urban Ground")
+
+    def longName(self):  # noqa: N802
+        return QCoreApplication.translate(
+            "UrbanGroundProvider", "Urban Ground: accessibility maps from mobile laser scans")
+
+    def icon(self):
+        return QIcon(ICON_PATH)
+
+    def svgIconPath(self):  # noqa: N802
+        return ICON_PATH
+
+    def loadAlgorithms(self):  # noqa: N802
+        # Algorithm modules import only qgis at module level, so the provider loads even
+        # when open3d or laspy is missing; canExecute() then tells the user what to install.
+        from .cloud_info import CloudInfoAlgorithm
+        from .sample_scene import SampleSceneAlgorithm
+
+        for alg in (SampleSceneAlgorithm(), CloudInfoAlgorithm()):
+            self.addAlgorithm(alg)
