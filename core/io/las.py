@@ -297,7 +297,7 @@ def write_classified(path, cloud, classification, region, overwrite=True):
     if keep_original:
         extra.append(laspy.ExtraBytesParams(
             name=ORIGINAL_CLASS_DIMENSION, type=np.uint8,
-            description="classification before Urban Ground"))
+            description="class before Urban Ground"))
     if REGION_DIMENSION not in extra_names:
         extra.append(laspy.ExtraBytesParams(
             name=REGION_DIMENSION, type=np.int32, description="Urban Ground region id"))

@@ -78,6 +78,8 @@ def _transform_objects(obj, rot, origin):
                 else:
                     arr = xy
                 out[key] = np.round(arr, 4).tolist()
+            elif key.endswith("_z_m"):
+                out[key] = float(val) + float(origin[2])
             else:
                 out[key] = _transform_objects(val, rot, origin)
         return out

@@ -259,7 +259,7 @@ class _Street:
                 self.add_railing(f, (0.0, protrude_steps * tread), (v0, v0 + 0.05), z_base, z_top, sid)
         self.reserve(s, x0 - 0.2, x0 + width + 0.2)
         self.objects["stairs"].append(self._stair_record(sid, "straight", s, risers, treads, width, f,
-                                                         coplanar=protrude_steps == 0,
+                                                         coplanar=protrude_steps == 0, base_z=z_base,
                                                          footprint=self._fp(f, 0.0, (n - 1) * tread + porch, 0.0, width)))
         return x0, x0 + width, max(depth_in, 0.1)
 
@@ -288,7 +288,7 @@ class _Street:
         treads = np.concatenate([t1, [width], t2])  # the intermediate landing counts as a tread
         fp = self._fp(f1, 0.0, end1, *v1)
         self.objects["stairs"].append(self._stair_record(sid, "l_shaped", s, risers, treads, width, f2,
-                                                         coplanar=True, footprint=fp,
+                                                         coplanar=True, footprint=fp, base_z=z_base,
                                                          landing_depth_m=width, flights=[n1, n2]))
         return xl, xl + width, (n2 - 1) * tread + porch
 
@@ -335,7 +335,7 @@ class _Street:
         risers, treads, _, _ = self.add_flight(fs, 0.0, z_base, n, riser, tread, vs, 0.0, stid)
         # the last riser meets the terrace edge; the terrace top is the landing (sidewalk)
         self.objects["stairs"].append(self._stair_record(stid, "straight", s, risers, treads, depth, fs,
-                                                         coplanar=False, footprint=self._fp(fs, 0.0, run, *vs)))
+                                                         coplanar=False, footprint=self._fp(fs, 0.0, run, *vs), base_z=z_base))
         self.objects["sidewalks"].append({"id": tid, "side": s, "what": "terrace", "width_m": depth,
                                           "min_width_m": depth, "elevation_m": rise,
                                           "footprint": self._fp(f, 0.0, length, *vr)})
@@ -355,8 +355,8 @@ class _Street:
     def _fp(self, frame, u0, u1, v0, v1):
         return frame.to_scene(np.array([u0, u1, u1, u0]), np.array([v0, v0, v1, v1])).tolist()
 
-    def _stair_record(self, sid, kind, s, risers, treads, width, frame, coplanar, footprint, **extra):
-        rec = {"id": sid, "kind": kind, "side": s, "step_count": int(len(risers)),
+    def _stair_record(self, sid, kind, s, risers, treads, width, frame, coplanar, footprint, base_z, **extra):
+        rec = {"id": sid, "kind": kind, "side": s, "step_count": int(len(risers)), "base_z_m": float(base_z),
                "riser_heights_m": [float(r) for r in risers], "tread_depths_m": [float(t) for t in treads],
                "riser_height_mean_m": float(np.mean(risers)),
                "tread_depth_mean_m": float(np.mean(treads)) if len(treads) else None,
@@ -517,7 +517,8 @@ class _Street:
                 labels["back"] = C.OTHER
             self.mesh.add_box(f, (0.0, xb - xa), vr, (z_wall_base - 0.5, z_top), labels, tid if da == 0 else stid)
         self.objects["stairs"].append(self._stair_record(stid, "straight", s, risers, treads, x1 - x0, fs,
-                                                         coplanar=True, footprint=self._fp(fs, 0.0, run, 0.0, x1 - x0)))
+                                                         coplanar=True, footprint=self._fp(fs, 0.0, run, 0.0, x1 - x0),
+                                                         base_z=z_wall_base))
         self.objects["sidewalks"].append({"id": pid, "side": s, "what": "plaza", "width_m": depth_front,
                                           "min_width_m": depth_front,
                                           "footprint": self.xy(s, np.array([0, self.L, self.L, 0]),
@@ -603,6 +604,12 @@ def build_layout(kind="street", rng=None, length_m=100.0):
         st.add_curb_and_sidewalk(s)
 
     recesses = {1: [], -1: []}
+    if kind == "slope":  # the garden first: it is what this kind is for
+        garden_len = min(25.0, 0.4 * st.L)
+        x0 = _place(st, 1, garden_len)
+        if x0 is not None:
+            st.add_garden_slope(1, x0, x0 + garden_len, float(rng.uniform(0.8, 1.8)), int(rng.integers(6, 12)))
+            recesses[1].append((x0, x0 + garden_len, 4.0))
     if kind in ("street", "slope", "lowcurb"):
         n = int(rng.integers(3, 7))
         x0 = _place(st, 1, 2.5)
@@ -630,10 +637,6 @@ def build_layout(kind="street", rng=None, length_m=100.0):
         x0 = float(rng.uniform(0.45, 0.55) * st.L)
         st.add_plaza(1, x0, x0 + width, float(rng.uniform(8.0, 14.0)), float(rng.uniform(0.9, 1.6)),
                      int(rng.integers(6, 11)))
-    if kind == "slope":
-        x0 = _place(st, 1, 25.0)
-        if x0 is not None:
-            st.add_garden_slope(1, x0, x0 + 25.0, float(rng.uniform(0.8, 1.8)), int(rng.integers(6, 12)))
     for s in (1, -1):
         if kind == "plaza" and s == 1:
             continue

@@ -1,0 +1,87 @@
+"""The plugin's shape: metadata, a QGIS-free core, no plugin root on sys.path, deps check."""
+import configparser
+import os
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+VENV_PYTHON = os.path.join(ROOT, ".venv", "bin", "python")
+
+
+def test_metadata_is_complete():
+    meta = configparser.ConfigParser()
+    meta.read(os.path.join(ROOT, "metadata.txt"))
+    general = meta["general"]
+    for key in ("name", "qgisMinimumVersion", "description", "about", "version", "author", "email",
+                "repository", "tracker", "homepage", "tags", "category", "icon", "experimental",
+                "hasProcessingProvider"):
+        assert general.get(key), key
+    assert general["name"] == "Urban Ground"
+    assert general["qgisMinimumVersion"] == "3.22"
+    assert general["hasProcessingProvider"] == "yes"
+    assert os.path.isfile(os.path.join(ROOT, general["icon"]))
+
+
+def test_core_imports_no_qgis_and_no_qt():
+    code = ("import sys, urban_ground.core, urban_ground.core.io, urban_ground.core.synthetic, "
+            "urban_ground.cli; bad = [m for m in sys.modules if m.split('.')[0] in "
+            "('qgis', 'PyQt5', 'PyQt6', 'sip')]; print(bad); sys.exit(1 if bad else 0)")
+    result = subprocess.run([VENV_PYTHON, "-P", "-c", code], capture_output=True, text=True, cwd="/")
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_plugin_root_is_not_on_sys_path(qgis_app):
+    assert ROOT not in [os.path.abspath(p) for p in sys.path if p]
+    import processing
+
+    assert "/usr/share/qgis/python/plugins" in processing.__file__, "QGIS's processing is shadowed"
+
+
+def test_package_importable_from_anywhere():
+    result = subprocess.run([VENV_PYTHON, "-P", "-c", "import urban_ground, os; print(os.path.realpath(urban_ground.__file__))"],
+                            capture_output=True, text=True, cwd="/tmp")
+    assert result.returncode == 0, result.stderr
+    assert os.path.realpath(result.stdout.strip()) == os.path.realpath(os.path.join(ROOT, "__init__.py"))
+
+
+def test_missing_dependency_is_reported_not_raised(qgis_app):
+    from urban_ground.core.deps import install_hint, missing_dependencies
+    from urban_ground.processing.sample_scene import SampleSceneAlgorithm
+
+    assert missing_dependencies() == []
+    assert missing_dependencies(["numpy", "surely_not_installed_pkg"]) == ["surely_not_installed_pkg"]
+
+    class Needy(SampleSceneAlgorithm):
+        REQUIRES = ("numpy", "surely_not_installed_pkg")
+
+    ok, message = Needy().canExecute()
+    assert not ok
+    assert "surely_not_installed_pkg" in message and "pip install" in message
+    assert message == install_hint(["surely_not_installed_pkg"])
+
+
+_LOAD_UNLOAD = """
+import os
+os.environ["QT_QPA_PLATFORM"] = "offscreen"
+from qgis.core import QgsApplication
+app = QgsApplication([], False)
+app.initQgis()
+import urban_ground
+registry = QgsApplication.processingRegistry()
+for cycle in range(2):  # enable, disable, enable again: nothing left over
+    plugin = urban_ground.classFactory(None)
+    plugin.initProcessing()
+    provider = registry.providerById("urbanground")
+    assert provider is not None and len(provider.algorithms()) >= 2, cycle
+    plugin.unload()
+    assert registry.providerById("urbanground") is None, cycle
+print("ok")
+"""
+
+
+def test_plugin_registers_and_unloads_its_provider():
+    result = subprocess.run([VENV_PYTHON, "-P", "-c", _LOAD_UNLOAD], capture_output=True, text=True,
+                            cwd="/", timeout=120)
+    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stdout + result.stderr

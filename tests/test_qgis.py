@@ -1,0 +1,109 @@
+"""Real QGIS: the provider, processing.run, qgis_process, trajectory layers."""
+import os
+
+import laspy
+import numpy as np
+import pytest
+
+
+def test_provider_and_algorithms_load(qgis_app):
+    from qgis.core import QgsApplication
+
+    provider = QgsApplication.processingRegistry().providerById("urbanground")
+    assert provider is not None and provider.name() == "Urban Ground"
+    ids = {alg.id() for alg in provider.algorithms()}
+    assert {"urbanground:samplescene", "urbanground:cloudinfo"} <= ids
+    for alg in provider.algorithms():
+        assert alg.shortHelpString()
+        assert alg.name() == alg.name().lower()
+        assert alg.canExecute()[0], alg.canExecute()[1]
+
+
+def test_processing_run_samplescene(qgis_app, tmp_path):
+    import processing
+
+    out = tmp_path / "scene"
+    result = processing.run("urbanground:samplescene", {
+        "TYPE": 1, "SEED": 4, "LENGTH": 30, "ANGULAR_STEP": 1.5, "OUTPUT_FOLDER": str(out),
+        "OUTPUT_TRAJECTORY": str(tmp_path / "trajectory.gpkg")})
+    assert os.path.isfile(result["SCENE"])
+    assert result["POINT_COUNT"] == len(laspy.read(result["SCENE"]).points) > 10000
+    from qgis.core import QgsVectorLayer
+
+    layer = QgsVectorLayer(result["OUTPUT_TRAJECTORY"], "t", "ogr")
+    assert layer.isValid() and layer.featureCount() == 1
+    assert layer.crs().authid() == "EPSG:25829"
+    del layer
+
+
+@pytest.mark.parametrize("case", ["missing", "not_las", "truncated"])
+def test_cloudinfo_errors_are_processing_exceptions(qgis_app, tmp_path, small_scene, case):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    path = tmp_path / "input.laz"
+    if case == "not_las":
+        path.write_text("not a point cloud")
+    elif case == "truncated":
+        data = open(small_scene[1]["scene"], "rb").read()
+        path.write_bytes(data[: len(data) // 2])
+    with pytest.raises(QgsProcessingException) as err:
+        processing.run("urbanground:cloudinfo", {"INPUT": str(path)})
+    message = str(err.value)
+    assert "input.laz" in message or case == "missing"
+
+
+def test_cloudinfo_reads_crs(qgis_app, small_scene):
+    import processing
+
+    result = processing.run("urbanground:cloudinfo", {"INPUT": small_scene[1]["scene"]})
+    assert result["POINT_COUNT"] == small_scene[0].n_points
+    assert "UTM zone 29N" in result["CRS"]
+
+
+def test_trajectory_from_point_and_line_layers(qgis_app):
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPoint, QgsLineString, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    from urban_ground.processing.trajectory_layer import trajectory_from_source
+
+    points = QgsVectorLayer("PointZ?crs=EPSG:25829", "traj", "memory")
+    points.dataProvider().addAttributes([QgsField("gps_time", QVariant.Double)])
+    points.updateFields()
+    feats = []
+    for t, (x, y, z) in zip((2.0, 0.0, 1.0), ((3, 4, 5), (1, 2, 3), (2, 3, 4))):
+        f = QgsFeature(points.fields())
+        f.setGeometry(QgsGeometry(QgsPoint(x, y, z)))
+        f["gps_time"] = t
+        feats.append(f)
+    points.dataProvider().addFeatures(feats)
+    traj = trajectory_from_source(points)
+    np.testing.assert_allclose(traj.time, [0, 1, 2])
+    np.testing.assert_allclose(traj.xyz, [[1, 2, 3], [2, 3, 4], [3, 4, 5]])
+
+    lines = QgsVectorLayer("LineStringZ?crs=EPSG:25829", "line", "memory")
+    f = QgsFeature()
+    f.setGeometry(QgsGeometry(QgsLineString([QgsPoint(0, 0, 1), QgsPoint(5, 0, 1), QgsPoint(10, 1, 1)])))
+    lines.dataProvider().addFeatures([f])
+    traj = trajectory_from_source(lines)
+    assert traj.time is None and traj.xyz.shape == (3, 3)
+    del points, lines
+
+
+def test_qgis_process_samplescene(tmp_path, qgis_process):
+    out = tmp_path / "qp"
+    result = qgis_process("run", "urbanground:samplescene", "--TYPE=0", "--SEED=7", "--LENGTH=25",
+                          "--ANGULAR_STEP=2", f"--OUTPUT_FOLDER={out}",
+                          f"--OUTPUT_TRAJECTORY={tmp_path / 'traj.gpkg'}")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert (out / "scene.laz").is_file() and (out / "objects.json").is_file()
+    assert len(laspy.read(out / "scene.laz").points) > 5000
+
+
+def test_qgis_process_error_is_clear(tmp_path, qgis_process):
+    (tmp_path / "bad.las").write_text("no")
+    result = qgis_process("run", "urbanground:cloudinfo", f"--INPUT={tmp_path / 'bad.las'}")
+    assert result.returncode == 1, result.stdout + result.stderr  # 1: the algorithm failed; not a crash
+    text = result.stdout + result.stderr
+    assert "not a readable LAS/LAZ file" in text
+    assert "Traceback" not in text
