@@ -18,6 +18,7 @@ def test_toolbox_screenshot_shows_the_provider():
         os.remove(SHOT)
     env = dict(os.environ, URBAN_GROUND_SHOT=SHOT)
     env.pop("DISPLAY", None)
+    env.pop("QT_QPA_PLATFORM", None)  # make test sets offscreen; the desktop needs Xvfb's display
     result = subprocess.run([os.path.join(ROOT, "scripts", "qgis_desktop"), "--code",
                              os.path.join(ROOT, "scripts", "screenshot_toolbox.py")],
                             capture_output=True, text=True, timeout=180, env=env)
