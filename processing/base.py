@@ -18,6 +18,14 @@ class UrbanGroundAlgorithm(QgsProcessingAlgorithm):
 
     #: import names of the packages the algorithm needs (checked by canExecute)
     REQUIRES = ("numpy", "laspy", "lazrs", "pyproj")
+    #: toolbox group: (id, display name)
+    GROUP = ("data", "Data")
+
+    def group(self):
+        return self.tr(self.GROUP[1])
+
+    def groupId(self):  # noqa: N802
+        return self.GROUP[0]
 
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)

@@ -16,12 +16,6 @@ class CloudInfoAlgorithm(UrbanGroundAlgorithm):
     def displayName(self):  # noqa: N802
         return self.tr("Point cloud information")
 
-    def group(self):
-        return self.tr("Data")
-
-    def groupId(self):  # noqa: N802
-        return "data"
-
     def shortHelpString(self):  # noqa: N802
         return self.tr(
             "Reads a LAS or LAZ file (LAS 1.2-1.4, point formats 0-10) with every dimension and "

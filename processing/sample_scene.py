@@ -31,12 +31,6 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
     def displayName(self):  # noqa: N802
         return self.tr("Generate sample scene")
 
-    def group(self):
-        return self.tr("Data")
-
-    def groupId(self):  # noqa: N802
-        return "data"
-
     def shortHelpString(self):  # noqa: N802
         return self.tr(
             "Generates a synthetic mobile laser scan of a street with its ground truth, for "

@@ -64,7 +64,7 @@ def make_las(path, point_format=1, version=None, n=1000, extra=True, crs_epsg=No
     import laspy
 
     rng = np.random.default_rng(0) if rng is None else rng
-    version = version or ("1.4" if point_format >= 6 else "1.2")
+    version = version or ("1.4" if point_format >= 6 else "1.3" if point_format >= 4 else "1.2")
     header = laspy.LasHeader(point_format=point_format, version=version)
     header.offsets = np.asarray(offset)
     header.scales = np.array([0.001, 0.001, 0.001])

@@ -27,7 +27,8 @@ def _assert_same_points(src, out):
         np.testing.assert_array_equal(np.asarray(out[ORIGINAL_CLASS_DIMENSION]), np.asarray(src.classification))
 
 
-@pytest.mark.parametrize("point_format,suffix", [(0, ".las"), (1, ".las"), (3, ".las"), (6, ".las"),
+@pytest.mark.parametrize("point_format,suffix", [(0, ".las"), (1, ".las"), (2, ".las"), (3, ".las"), (4, ".las"),
+                                                 (5, ".las"), (6, ".las"), (9, ".las"),
                                                  (7, ".las"), (8, ".las"), (10, ".las"), (1, ".laz"),
                                                  (3, ".laz"), (6, ".laz"), (7, ".laz")])
 def test_round_trip_keeps_every_point_and_dimension(tmp_path, las_file, point_format, suffix):

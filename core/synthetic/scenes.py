@@ -34,6 +34,8 @@ SCENE_KINDS = {
 }
 
 _STEP = 0.2  # m, grid step of ground surfaces along the street
+#: every face of a box labelled "other" (furniture, cars, railings)
+_OTHER_BOX = {face: C.OTHER for face in ("top", "bottom", "front", "back", "right", "left")}
 
 
 @dataclasses.dataclass
@@ -344,7 +346,7 @@ class _Street:
 
     def add_railing(self, frame, u_range, v_range, z_bottom, z_top, object_id):
         """A handrail 0.9 m above a flight rising from *z_bottom* to *z_top*, on posts."""
-        faces = {k: C.OTHER for k in ("top", "bottom", "front", "back", "right", "left")}
+        faces = _OTHER_BOX
         n_posts = max(2, int(np.ceil((u_range[1] - u_range[0]) / 1.2)) + 1)
         for u in np.linspace(u_range[0], u_range[1] - 0.05, n_posts):
             frac = (u - u_range[0]) / max(u_range[1] - u_range[0], 1e-6)
@@ -367,12 +369,14 @@ class _Street:
         return rec
 
     # -- street furniture and other objects ----------------------------------------------
+    def _anchor(self, s, x, d):
+        """A new object id, the sidewalk height and the scene xy at (x, d) of side *s*."""
+        return self.new_id(), float(self.z_sidewalk(s, x, d)), self.xy(s, x, d)
+
     def add_tree(self, s, x, d):
         import open3d as o3d
 
-        oid = self.new_id()
-        z = float(self.z_sidewalk(s, x, d))
-        xy = self.xy(s, x, d)
+        oid, z, xy = self._anchor(s, x, d)
         f = Frame(xy, (1, 0))
         self.mesh.add_box(f, (-0.6, 0.6), (-0.6, 0.6), (z - 0.02, z + 0.01), {"top": C.OTHER}, oid)
         h = float(self.rng.uniform(2.5, 3.5))
@@ -405,9 +409,8 @@ class _Street:
         length, width = float(self.rng.uniform(4.0, 4.8)), float(self.rng.uniform(1.7, 1.9))
         z = float(self.z_road(x, y))
         f = Frame((x, y), (1, 0))
-        all_faces = {k: C.OTHER for k in ("top", "bottom", "front", "back", "right", "left")}
-        self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), all_faces, oid)
-        self.mesh.add_box(f, (-length / 4, length / 4), (-width / 2 + 0.1, width / 2 - 0.1), (z + 1.0, z + 1.5), all_faces, oid)
+        self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), _OTHER_BOX, oid)
+        self.mesh.add_box(f, (-length / 4, length / 4), (-width / 2 + 0.1, width / 2 - 0.1), (z + 1.0, z + 1.5), _OTHER_BOX, oid)
         for du in (-length / 2 + 0.7, length / 2 - 0.7):
             for dv in (-width / 2 + 0.1, width / 2 - 0.1):
                 wheel = o3d.geometry.TriangleMesh.create_cylinder(radius=0.32, height=0.2, resolution=12)
@@ -418,21 +421,18 @@ class _Street:
     def add_pole(self, s, x, d):
         import open3d as o3d
 
-        oid = self.new_id()
-        z = float(self.z_sidewalk(s, x, d))
-        xy = self.xy(s, x, d)
+        oid, z, xy = self._anchor(s, x, d)
         pole = o3d.geometry.TriangleMesh.create_cylinder(radius=0.06, height=4.0, resolution=10)
         self.mesh.add_open3d(pole, C.OTHER, oid, (xy[0], xy[1], z + 2.0))
         sign = Frame(xy, (1, 0))
         self.mesh.add_box(sign, (-0.3, 0.3), (0.07, 0.1), (z + 2.6, z + 3.2),
-                          {k: C.OTHER for k in ("top", "bottom", "front", "back", "right", "left")}, oid)
+                          _OTHER_BOX, oid)
         self.objects["obstacles"].append({"id": oid, "what": "pole", "side": s, "xy": xy.tolist()})
 
     def add_bench(self, s, x, d):
-        oid = self.new_id()
-        z = float(self.z_sidewalk(s, x, d))
+        oid, z, _ = self._anchor(s, x, d)
         f = self.frame(s, x, d, "x")
-        faces = {k: C.OTHER for k in ("top", "bottom", "front", "back", "right", "left")}
+        faces = _OTHER_BOX
         self.mesh.add_box(f, (0.0, 1.8), (-0.22, 0.22), (z + 0.42, z + 0.47), faces, oid)  # seat
         for u in (0.1, 1.6):
             self.mesh.add_box(f, (u, u + 0.1), (-0.2, 0.2), (z, z + 0.42), faces, oid)
@@ -443,9 +443,7 @@ class _Street:
     def add_pedestrian(self, s, x, d):
         import open3d as o3d
 
-        oid = self.new_id()
-        z = float(self.z_sidewalk(s, x, d))
-        xy = self.xy(s, x, d)
+        oid, z, xy = self._anchor(s, x, d)
         body = o3d.geometry.TriangleMesh.create_cylinder(radius=0.2, height=1.45, resolution=10)
         self.mesh.add_open3d(body, C.OTHER, oid, (xy[0], xy[1], z + 0.725))
         head = o3d.geometry.TriangleMesh.create_sphere(radius=0.12, resolution=8)
