@@ -85,3 +85,10 @@ def test_plugin_registers_and_unloads_its_provider():
     result = subprocess.run([VENV_PYTHON, "-P", "-c", _LOAD_UNLOAD], capture_output=True, text=True,
                             cwd="/", timeout=120)
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stdout + result.stderr
+
+
+def test_samplescene_offers_every_scene_kind(qgis_app):
+    from urban_ground.core.synthetic import SCENE_KINDS
+    from urban_ground.processing.sample_scene import SCENE_TYPES
+
+    assert set(SCENE_TYPES) == set(SCENE_KINDS)
