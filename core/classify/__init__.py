@@ -1,0 +1,280 @@
+"""The classifier: Balado et al. 2018 sections 3.1-3.3, every step its own module.
+
+:func:`classify_points` runs the pipeline on local coordinates; :func:`classify_file`
+reads a LAS/LAZ, classifies it and writes every input point with its class (METHOD.md
+section 2) and region.
+
+Stages (progress is reported across them; a progress callback may raise ``Cancelled``):
+neighbours -> normals -> planar segmentation -> split -> adjacency + merge -> coplanar
+refinement -> road-sidewalk refinement -> geometric classification -> topology ->
+fragments.
+"""
+import dataclasses
+import logging
+import time
+
+import numpy as np
+
+from .. import classes as C
+from ..errors import InputError
+from .params import ClassifierParams, load_params
+
+__all__ = ["ClassifierParams", "load_params", "ClassificationResult", "classify_points", "classify_file",
+           "STAGES"]
+
+log = logging.getLogger(__name__)
+
+#: stage name -> share of the total progress
+STAGES = {"neighbours": 0.15, "normals": 0.2, "segmentation": 0.1, "split": 0.08, "merge": 0.05,
+          "coplanar": 0.04, "road_sidewalk": 0.16, "geometric": 0.1, "topology": 0.04, "fragments": 0.08}
+
+_CODE = {"road": C.ROAD, "sidewalk": C.SIDEWALK, "curb": C.CURB, "tread": C.TREAD, "riser": C.RISER,
+         "ramp": C.RAMP}
+
+
+@dataclasses.dataclass
+class ClassificationResult:
+    """Per-point output and what the run did.
+
+    Attributes
+    ----------
+    classification : ndarray (N,) uint8, METHOD.md section 2 codes
+    region : ndarray (N,) int32, -1 where in no region
+    region_class : ndarray (R,) of str
+    messages : list of str, what was assumed or found (for the log)
+    seconds : dict stage -> wall seconds
+    """
+
+    classification: np.ndarray
+    region: np.ndarray
+    region_class: np.ndarray
+    messages: list
+    seconds: dict
+
+
+class _Stages:
+    def __init__(self, progress):
+        self.progress = progress
+        self.done = 0.0
+        self.seconds = {}
+        self.name = None
+        self.t0 = None
+
+    def start(self, name):
+        self.finish()
+        self.name, self.t0 = name, time.perf_counter()
+        self.report(0.0)
+
+    def report(self, fraction):
+        if self.progress:
+            self.progress(min(1.0, self.done + STAGES[self.name] * fraction))
+
+    def sub(self):
+        return self.report
+
+    def finish(self):
+        if self.name is not None:
+            self.seconds[self.name] = time.perf_counter() - self.t0
+            self.done += STAGES[self.name]
+            self.report(0.0) if False else None
+            self.name = None
+
+
+def _check_cloud(xyz):
+    if xyz.ndim != 2 or xyz.shape[1] != 3:
+        raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
+    if len(xyz) < 100:
+        raise InputError(f"The cloud has {len(xyz)} points; the classifier needs at least 100.")
+    finite = np.isfinite(xyz).all(axis=1)
+    if not finite.all():
+        raise InputError(f"The cloud has {int((~finite).sum())} points with NaN or infinite coordinates; "
+                         f"remove them (for example with PDAL's filters.range) and try again.")
+    extent = np.ptp(xyz, axis=0)
+    if extent[0] < 1e-6 or extent[1] < 1e-6:
+        raise InputError("All points lie on a line or at one place (no extent in x or y); "
+                         "this is not a street scan.")
+
+
+def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
+    """Classify a street cloud.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3) float64
+        Coordinates in metres relative to a local origin (see io.read_cloud).
+    trajectory_xyz : ndarray (M, 3), optional
+        Scanner positions in the same local frame. Without one, the road is taken as the
+        largest low horizontal surface (said in ``messages``).
+    params : ClassifierParams, optional
+    progress : callable(float), optional
+        Fraction done, 0-1; may raise ``Cancelled``.
+
+    Returns
+    -------
+    ClassificationResult
+    """
+    from . import geometric, refine, segmentation as seg, topology
+    from .normals import knn, pca_normals
+
+    params = (params or ClassifierParams()).validate()
+    xyz = np.asarray(xyz, dtype=np.float64)
+    _check_cloud(xyz)
+    messages = []
+    st = _Stages(progress)
+
+    st.start("neighbours")
+    nb = knn(xyz, params.k_normals, progress=st.sub())
+    spacing = nb.distance[:, min(3, nb.k - 1)].astype(np.float64)
+    if params.adapt_to_density:
+        split_radius = np.clip(1.5 * spacing, params.split_radius_m, 0.5).astype(np.float32)
+        messages.append(f"density adaptation: split radius {np.percentile(split_radius, 5):.2f}-"
+                        f"{np.percentile(split_radius, 95):.2f} m (5th-95th percentile)")
+    else:
+        split_radius = params.split_radius_m
+
+    st.start("normals")
+    normals, residual = pca_normals(xyz, nb.index)
+
+    st.start("segmentation")
+    labels = seg.planar_segmentation(xyz, normals, residual, params.segment_normal_threshold_rad,
+                                     params.segment_distance_m, params.min_region_points,
+                                     params.seed_max_residual, progress=st.sub())
+
+    st.start("split")
+    labels = seg.split_regions(labels, nb.index, nb.distance, split_radius, params.min_region_points)
+
+    st.start("merge")
+    adj_cap = params.adjacency_max_distance_m
+    pairs, _ = seg.region_adjacency(labels, nb.index, nb.distance, adj_cap)
+    _, normal_r, _, _ = seg.region_planes(xyz, labels)
+    labels = seg.merge_regions(labels, pairs, normal_r, params.merge_normal_threshold_rad)
+
+    st.start("coplanar")
+    centroid_r, normal_r, _, count_r = seg.region_planes(xyz, labels)
+    tilt = geometric.tilt_deg(normal_r)
+    zr = _region_z_range(xyz, labels, len(normal_r))
+    tall = (tilt >= params.vertical_min_tilt_deg) & (zr >= params.coplanar_height_step_m)
+    labels = refine.coplanar_refinement(xyz, labels, normal_r, tall, nb.index, nb.distance,
+                                        params.coplanar_height_step_m, params.coplanar_pixel_m,
+                                        params.coplanar_min_points, split_radius)
+
+    st.start("road_sidewalk")
+    centroid_r, normal_r, _, count_r = seg.region_planes(xyz, labels)
+    horizontal = geometric.tilt_deg(normal_r) <= params.horizontal_max_tilt_deg
+    if trajectory_xyz is not None and len(trajectory_xyz) >= 2:
+        traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
+        ground = refine.regions_under_trajectory(xyz, labels, horizontal, traj_xy, params.trajectory_radius_m)
+        if len(ground) == 0:
+            raise InputError("No horizontal surface lies under the trajectory: it is probably in another CRS "
+                             "or belongs to another scan; check it, or run without a trajectory.")
+    else:
+        traj_xy = None
+        cand = np.flatnonzero(horizontal)
+        if len(cand) == 0:
+            raise InputError("The cloud has no horizontal surface to take as the road.")
+        ground = cand[np.argsort(-count_r[cand])[:1]]
+        messages.append(f"no trajectory: took the largest horizontal surface ({int(count_r[ground[0]])} points) "
+                        f"as the ground under the vehicle")
+    labels, road_regions = refine.road_sidewalk_refinement(
+        xyz, labels, ground, traj_xy if traj_xy is not None else np.zeros((0, 2)),
+        params.k_variance, params.variance_threshold, split_radius, params.min_region_points,
+        params.trajectory_radius_m)
+    if traj_xy is None:
+        # without a trajectory the road is the largest part of that surface
+        parts, sizes = np.unique(labels[labels >= 0], return_counts=True)
+        road_regions = parts[np.argsort(-sizes)[:1]]
+        messages.append(f"no trajectory: road = the largest part after the road-sidewalk split "
+                        f"({int(sizes.max())} points)")
+
+    st.start("geometric")
+    prelim, feat = geometric.geometric_classes(xyz, labels, params, road_regions,
+                                               spacing if params.adapt_to_density else None)
+    pairs, _ = seg.region_adjacency(labels, nb.index, nb.distance, adj_cap)
+
+    st.start("topology")
+    if params.topology:
+        final, report = topology.verify(prelim, pairs, topology.load_library(params.graph_library or None))
+        messages.append(f"topology: verified {report['verified']}, rejected {report['rejected']}, "
+                        f"{report.get('dropped_unconnected', 0)} elements not connected to the ground dropped")
+    else:
+        final = _geometry_only(prelim, pairs)
+        messages.append("geometry only: topological verification skipped (paper's ablation, Fig. 16)")
+
+    st.start("fragments")
+    code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
+    cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
+    cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
+    st.finish()
+    return ClassificationResult(classification=cls, region=labels.astype(np.int32), region_class=final,
+                                messages=messages, seconds=st.seconds)
+
+
+def _region_z_range(xyz, labels, r):
+    zmin = np.full(r, np.inf)
+    zmax = np.full(r, -np.inf)
+    ok = labels >= 0
+    np.minimum.at(zmin, labels[ok], xyz[ok, 2])
+    np.maximum.at(zmax, labels[ok], xyz[ok, 2])
+    return zmax - zmin
+
+
+def _geometry_only(prelim, pairs):
+    """Without topology, a riser-or-curb touching the road is a curb, else a riser."""
+    out = prelim.copy()
+    road = prelim == "road"
+    touches_road = np.zeros(len(prelim), dtype=bool)
+    if len(pairs):
+        touches_road[pairs[road[pairs[:, 1]], 0]] = True
+        touches_road[pairs[road[pairs[:, 0]], 1]] = True
+    rc = prelim == "riser_or_curb"
+    out[rc & touches_road] = "curb"
+    out[rc & ~touches_road] = "riser"
+    return out
+
+
+def _assign_fragments(cls, index, distance, max_distance_m, passes=3):
+    """Points in no region (code 0) take the class of their nearest classified neighbour
+    closer than *max_distance_m*; the rest become 'other' (METHOD.md section 1)."""
+    cls = cls.copy()
+    for _ in range(passes):
+        todo = np.flatnonzero(cls == 0)
+        if len(todo) == 0:
+            break
+        nbc = cls[index[todo]]
+        ok = (nbc != 0) & (distance[todo] < max_distance_m)
+        has = ok.any(axis=1)
+        first = np.argmax(ok, axis=1)
+        cls[todo[has]] = nbc[has, first[has]]
+    cls[cls == 0] = C.OTHER
+    return cls
+
+
+def classify_file(input_path, output_path, trajectory=None, params=None, progress=None, overwrite=True):
+    """Read, classify and write a cloud; return the ClassificationResult.
+
+    *trajectory*: a CSV path, a :class:`~urban_ground.core.io.Trajectory` or None.
+    """
+    from ..io import Trajectory, check_output_path, read_cloud, read_trajectory_csv, write_classified
+
+    check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
+    cloud = read_cloud(input_path)
+    if cloud.crs_is_geographic:
+        raise InputError(f"Input '{input_path}' is in a geographic CRS (degrees); the classifier needs metres: "
+                         f"reproject it to a projected CRS (UTM or the national grid) first.")
+    traj = None
+    if trajectory is not None:
+        traj = trajectory if isinstance(trajectory, Trajectory) else read_trajectory_csv(trajectory)
+        local = traj.local(cloud.origin)
+        lo, hi = cloud.xyz.min(axis=0), cloud.xyz.max(axis=0)
+        inside = (local[:, 0] > lo[0] - 50) & (local[:, 0] < hi[0] + 50) & (local[:, 1] > lo[1] - 50) & (local[:, 1] < hi[1] + 50)
+        if not inside.any():
+            raise InputError("The trajectory lies outside the cloud (more than 50 m from its extent): it is "
+                             "probably in another CRS or belongs to another scan.")
+        traj_local = local[inside]
+    else:
+        traj_local = None
+    result = classify_points(cloud.xyz, traj_local, params, progress)
+    for msg in result.messages:
+        log.info("%s", msg)
+    write_classified(output_path, cloud, result.classification, result.region, overwrite=overwrite)
+    return result

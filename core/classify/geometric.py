@@ -1,0 +1,129 @@
+"""Preliminary geometric classification (paper section 3.2, Fig. 6).
+
+Each region gets one of: horizontal -> sidewalk or tread (by width); vertical ->
+riser-or-curb or high vertical element (by stretch-averaged height); else other.
+"""
+import numpy as np
+from scipy import ndimage
+
+from .refine import _horizontal_axis
+
+__all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes"]
+
+#: preliminary classes (strings keep the graph library readable)
+PRELIM = ("road", "sidewalk", "tread", "riser_or_curb", "hve", "other")
+
+
+def tilt_deg(normals):
+    """Eq. 1: tilt = |atan(sqrt(Nx^2 + Ny^2) / Nz)|, degrees; 0 = horizontal surface."""
+    normals = np.asarray(normals, dtype=np.float64)
+    return np.degrees(np.abs(np.arctan2(np.hypot(normals[:, 0], normals[:, 1]), np.abs(normals[:, 2]))))
+
+
+def stretch_heights(xyz, labels, normals_r, regions, stretch_m=0.5, min_points=3):
+    """Mean height of short stretches of each vertical region (Sec. 3.2, Fig. 7).
+
+    The region is cut along its horizontal direction into stretches of *stretch_m*; the
+    height of a stretch is its z range; the region's height is the mean over stretches
+    with at least *min_points* points, which ignores the grade of an inclined curb.
+
+    Returns
+    -------
+    height : ndarray (R,) float, NaN for regions not in *regions*
+    """
+    r = len(normals_r)
+    height = np.full(r, np.nan)
+    sel = np.flatnonzero(np.isin(labels, regions))
+    if len(sel) == 0:
+        return height
+    lab = labels[sel]
+    u = np.einsum("ij,ij->i", xyz[sel, :2], _horizontal_axis(normals_r[lab])[:, :2])
+    col = np.floor(u / stretch_m).astype(np.int64)
+    key = lab.astype(np.int64) * (1 << 32) + (col - col.min())
+    uniq, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
+    zmin = np.full(len(uniq), np.inf)
+    zmax = np.full(len(uniq), -np.inf)
+    np.minimum.at(zmin, inv, xyz[sel, 2])
+    np.maximum.at(zmax, inv, xyz[sel, 2])
+    reg = (uniq >> 32).astype(np.int64)
+    ok = cnt >= min_points
+    sums = np.bincount(reg[ok], (zmax - zmin)[ok], minlength=r)
+    n = np.bincount(reg[ok], minlength=r)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        h = sums / n
+    # a region with no well-sampled stretch: its overall z range
+    whole = np.full(r, np.nan)
+    zr_min = np.full(r, np.inf)
+    zr_max = np.full(r, -np.inf)
+    np.minimum.at(zr_min, lab, xyz[sel, 2])
+    np.maximum.at(zr_max, lab, xyz[sel, 2])
+    whole[np.unique(lab)] = (zr_max - zr_min)[np.unique(lab)]
+    height[np.unique(lab)] = np.where(n[np.unique(lab)] > 0, h[np.unique(lab)], whole[np.unique(lab)])
+    return height
+
+
+def narrow_regions(xyz, labels, regions, passage_width_m=1.2, pixel_m=0.1, spacing_m=None):
+    """Width test (Sec. 3.2, Fig. 8): True where erosion by the passage width consumes the region.
+
+    Each region is rasterised in xy at *pixel_m* (at least the local point spacing when
+    *spacing_m* is given, so sparse regions are not full of holes), closed by one pixel,
+    then eroded with a disc of diameter *passage_width_m*.
+
+    Returns
+    -------
+    narrow : dict region -> bool
+    """
+    out = {}
+    sel = np.flatnonzero(np.isin(labels, regions))
+    if len(sel) == 0:
+        return out
+    order = np.argsort(labels[sel], kind="stable")
+    sel = sel[order]
+    lab = labels[sel]
+    bounds = np.flatnonzero(np.diff(lab)) + 1
+    for chunk in np.split(sel, bounds):
+        rid = int(labels[chunk[0]])
+        px = pixel_m
+        if spacing_m is not None:
+            px = max(pixel_m, float(np.median(spacing_m[chunk])))
+        ij = np.floor((xyz[chunk, :2] - xyz[chunk, :2].min(axis=0)) / px).astype(np.int64)
+        radius = max(1, int(round(passage_width_m / 2 / px)))
+        shape = ij.max(axis=0) + 1 + 2 * (radius + 2)
+        if shape[0] * shape[1] > 4e7:  # huge region: certainly not narrow
+            out[rid] = False
+            continue
+        img = np.zeros(shape, dtype=bool)
+        img[ij[:, 0] + radius + 2, ij[:, 1] + radius + 2] = True
+        img = ndimage.binary_closing(img, structure=np.ones((3, 3), bool))
+        yy, xx = np.mgrid[-radius:radius + 1, -radius:radius + 1]
+        disc = (xx ** 2 + yy ** 2) <= radius ** 2
+        out[rid] = not ndimage.binary_erosion(img, structure=disc).any()
+    return out
+
+
+def geometric_classes(xyz, labels, params, road_regions, spacing=None):
+    """Preliminary class of every region (Fig. 6) and the region planes.
+
+    Returns
+    -------
+    prelim : ndarray (R,) of str (one of PRELIM)
+    features : dict of per-region arrays (normal, tilt_deg, height_m, count, centroid)
+    """
+    from .segmentation import region_planes
+
+    r = int(labels.max()) + 1
+    centroid, normal, _, count = region_planes(xyz, labels, r)
+    tilt = tilt_deg(normal)
+    prelim = np.full(r, "other", dtype=object)
+    horizontal = tilt <= params.horizontal_max_tilt_deg
+    vertical = tilt >= params.vertical_min_tilt_deg
+    height = stretch_heights(xyz, labels, normal, np.flatnonzero(vertical), params.height_stretch_m)
+    prelim[vertical & (height < params.max_step_height_m)] = "riser_or_curb"
+    prelim[vertical & ~(height < params.max_step_height_m)] = "hve"
+    hz = np.flatnonzero(horizontal)
+    narrow = narrow_regions(xyz, labels, hz, params.passage_width_m, params.width_pixel_m,
+                            spacing if params.adapt_to_density else None)
+    for rid in hz:
+        prelim[rid] = "tread" if narrow.get(int(rid), False) else "sidewalk"
+    prelim[np.asarray(road_regions, dtype=np.int64)] = "road"
+    return prelim, {"normal": normal, "tilt_deg": tilt, "height_m": height, "count": count, "centroid": centroid}

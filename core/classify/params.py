@@ -1,0 +1,187 @@
+"""Parameters of the classifier, with the paper's defaults (Balado et al. 2018, Table 4).
+
+Every parameter has its unit in its name and a documented reason. A configuration file
+(JSON or TOML, flat ``name = value`` or grouped by step) overrides the defaults; unknown
+names and out-of-range values are refused with a message that names them.
+"""
+import dataclasses
+import json
+import math
+import os
+
+from ..errors import InputError
+
+__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS"]
+
+
+@dataclasses.dataclass
+class ClassifierParams:
+    # --- 3.1.1 normals and planar segmentation ---------------------------------------
+    k_normals: int = 50
+    """Neighbours for the PCA normal and residual (Table 4: k = 50)."""
+    segment_normal_threshold_rad: float = 0.5
+    """Max angle between a point's normal and the seed's (Table 4: nth = 0.5 rad)."""
+    segment_distance_m: float = 0.2
+    """Max distance from the seed's plane (Table 4: d = 0.2 m)."""
+    min_region_points: int = 25
+    """Regions with fewer points are dropped (Table 4: np = 25)."""
+    seed_max_residual: float = 0.05
+    """Beyond the paper: points whose PCA residual exceeds this are never seeds (they are
+    not planar: foliage, edges). Bounds the work of the seeded collection; 0.05 is far above
+    the residual of planar ground (< 0.01 at 1 cm noise)."""
+    # --- 3.1.2 split --------------------------------------------------------------------
+    split_radius_m: float = 0.1
+    """Points closer than this are connected inside a region (Table 4: rds = 0.1 m)."""
+    # --- 3.1.3 adjacency and merge ----------------------------------------------------------
+    adjacency_max_distance_m: float = 0.3
+    """Two regions are adjacent when a point of one has one of its k nearest neighbours in
+    the other, closer than this (Alg. 3 uses k nearest; the cap keeps far fragments apart)."""
+    merge_normal_threshold_rad: float = 0.2
+    """Max angle between two adjacent regions' normals to merge them (Table 4: nth = 0.2 rad)."""
+    # --- 3.1.4 coplanar refinement --------------------------------------------------------
+    coplanar_height_step_m: float = 0.25
+    """Columns of a tall vertical region lower than this are cut out (Table 4: hs = 0.25 m)."""
+    coplanar_pixel_m: float = 0.1
+    """Raster pixel along the wall (Table 4: ps = 0.1 m)."""
+    coplanar_min_points: int = 100
+    """Minimum points of a cut-out region (Table 4: np = 100)."""
+    # --- 3.1.5 road-sidewalk refinement -------------------------------------------------------
+    k_variance: int = 100
+    """Neighbours for the normal variance of the ground (Table 4: k = 100)."""
+    variance_threshold: float = 0.0005
+    """Points with a larger normal variance break road from sidewalk (Table 4: vth = 0.0005)."""
+    trajectory_radius_m: float = 1.5
+    """A ground region lies under the trajectory when it has points this close (in xy) to a
+    position's footprint (the paper: "the trajectory points are over a region")."""
+    # --- 3.2 geometric classification -----------------------------------------------------------
+    horizontal_max_tilt_deg: float = 15.0
+    """Regions tilted less than this are horizontal (Fig. 6: 0-15 degrees)."""
+    vertical_min_tilt_deg: float = 60.0
+    """Regions tilted more than this are vertical (Fig. 6: 60-90 degrees)."""
+    max_step_height_m: float = 0.25
+    """Vertical regions lower than this are risers or curbs, else high vertical elements
+    (Sec. 3.2: 25 cm, the maximum height of curbs and risers)."""
+    height_stretch_m: float = 0.5
+    """Length of the stretches whose heights are averaged (Sec. 3.2, Fig. 7)."""
+    passage_width_m: float = 1.2
+    """Erosion width: horizontal regions narrower than this are treads (ISO 21542 passage
+    width for two persons, Sec. 3.2, Fig. 8)."""
+    width_pixel_m: float = 0.1
+    """Raster pixel of the width test (Sec. 3.2: 0.1 m)."""
+    # --- 3.3 topology ---------------------------------------------------------------------------
+    topology: bool = True
+    """Verify treads, risers and curbs against the graph library and drop elements not
+    connected to the ground (Sec. 3.3). False reproduces the paper's geometry-only ablation."""
+    graph_library: str = ""
+    """Path of a graph library JSON; empty: the one shipped in core/data."""
+    fragment_max_distance_m: float = 0.15
+    """A point left in no region takes the class of the nearest region point closer than
+    this, else 'other' (METHOD.md section 1)."""
+    # --- beyond the paper -----------------------------------------------------------------------
+    adapt_to_density: bool = True
+    """Scale the split radius and raster pixels with the local point spacing where the cloud
+    is sparser than they assume (the paper's future work: results fall far from the
+    trajectory)."""
+
+    def validate(self):
+        """Raise :class:`InputError` naming the first out-of-range parameter."""
+        checks = {
+            "k_normals": 3 <= self.k_normals <= 500,
+            "k_variance": 3 <= self.k_variance <= 1000,
+            "segment_normal_threshold_rad": 0 < self.segment_normal_threshold_rad < math.pi / 2,
+            "merge_normal_threshold_rad": 0 < self.merge_normal_threshold_rad < math.pi / 2,
+            "segment_distance_m": 0 < self.segment_distance_m <= 5,
+            "min_region_points": 1 <= self.min_region_points <= 1_000_000,
+            "coplanar_min_points": 1 <= self.coplanar_min_points <= 1_000_000,
+            "split_radius_m": 0 < self.split_radius_m <= 5,
+            "adjacency_max_distance_m": 0 < self.adjacency_max_distance_m <= 5,
+            "coplanar_height_step_m": 0 < self.coplanar_height_step_m <= 5,
+            "coplanar_pixel_m": 0.01 <= self.coplanar_pixel_m <= 2,
+            "variance_threshold": 0 < self.variance_threshold < 1,
+            "seed_max_residual": 0 < self.seed_max_residual <= 1 / 3,
+            "trajectory_radius_m": 0 < self.trajectory_radius_m <= 20,
+            "horizontal_max_tilt_deg": 0 < self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg,
+            "vertical_min_tilt_deg": self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg <= 90,
+            "max_step_height_m": 0 < self.max_step_height_m <= 2,
+            "height_stretch_m": 0.05 <= self.height_stretch_m <= 20,
+            "passage_width_m": 0 < self.passage_width_m <= 20,
+            "width_pixel_m": 0.01 <= self.width_pixel_m <= 2,
+            "fragment_max_distance_m": 0 <= self.fragment_max_distance_m <= 5,
+        }
+        for name, ok in checks.items():
+            if not ok:
+                raise InputError(f"Parameter {name} = {getattr(self, name)} is out of range; "
+                                 f"see 'python -m urban_ground classify --help-params'.")
+        if self.graph_library and not os.path.isfile(self.graph_library):
+            raise InputError(f"Graph library '{self.graph_library}' does not exist.")
+        return self
+
+
+def _docs():
+    import ast
+    import inspect
+
+    src = inspect.getsource(ClassifierParams)
+    tree = ast.parse(src)
+    docs = {}
+    body = tree.body[0].body
+    for node, nxt in zip(body, body[1:]):
+        if isinstance(node, ast.AnnAssign) and isinstance(nxt, ast.Expr) and isinstance(nxt.value, ast.Constant):
+            docs[node.target.id] = " ".join(str(nxt.value.value).split())
+    return docs
+
+
+#: parameter name -> its documentation (unit, default's source, reason)
+PARAM_DOCS = _docs()
+
+
+def load_params(path=None, **overrides):
+    """Defaults, then the file at *path* (JSON or TOML), then *overrides*; validated."""
+    values = {}
+    if path:
+        path = os.fspath(path)
+        if not os.path.isfile(path):
+            raise InputError(f"Config file '{path}' does not exist.")
+        try:
+            if path.lower().endswith(".toml"):
+                import tomllib
+
+                with open(path, "rb") as fh:
+                    data = tomllib.load(fh)
+            else:
+                with open(path, encoding="utf-8") as fh:
+                    data = json.load(fh)
+        except (ValueError, OSError) as exc:
+            raise InputError(f"Config file '{path}' cannot be parsed ({exc}); give JSON or TOML.") from exc
+        if not isinstance(data, dict):
+            raise InputError(f"Config file '{path}' must hold a table of name = value.")
+        for key, val in data.items():  # groups ([segmentation] ...) are flattened
+            if isinstance(val, dict):
+                values.update(val)
+            else:
+                values[key] = val
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    fields = {f.name: f for f in dataclasses.fields(ClassifierParams)}
+    unknown = sorted(set(values) - set(fields))
+    if unknown:
+        raise InputError(f"Unknown parameter(s) {', '.join(unknown)}"
+                         f"{' in ' + repr(path) if path else ''}; known: {', '.join(fields)}.")
+    typed = {}
+    for key, val in values.items():
+        default = fields[key].default
+        try:
+            if isinstance(default, bool):
+                if not isinstance(val, bool):
+                    raise ValueError("expected true or false")
+                typed[key] = val
+            elif isinstance(default, int):
+                if isinstance(val, bool) or float(val) != int(val):
+                    raise ValueError("expected a whole number")
+                typed[key] = int(val)
+            elif isinstance(default, float):
+                typed[key] = float(val)
+            else:
+                typed[key] = str(val)
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"Parameter {key} = {val!r} has the wrong type ({exc}).") from exc
+    return ClassifierParams(**typed).validate()

@@ -1,0 +1,128 @@
+"""Coplanar refinement (Alg. 4) and road-sidewalk refinement (Alg. 5), paper 3.1.4-3.1.5."""
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .normals import pca_normals
+from .segmentation import connected_components_within, relabel
+
+__all__ = ["coplanar_refinement", "regions_under_trajectory", "road_sidewalk_refinement"]
+
+
+def _horizontal_axis(normal):
+    """Unit horizontal direction lying in a (near-vertical) plane of *normal* (R, 3)."""
+    u = np.column_stack([-normal[:, 1], normal[:, 0], np.zeros(len(normal))])
+    norm = np.linalg.norm(u, axis=1, keepdims=True)
+    return u / np.where(norm > 0, norm, 1.0)
+
+
+def _group_ranges(keys, z):
+    """Per unique key: min and max of z. Returns (inverse, zmin, zmax)."""
+    uniq, inverse = np.unique(keys, return_inverse=True)
+    zmin = np.full(len(uniq), np.inf)
+    zmax = np.full(len(uniq), -np.inf)
+    np.minimum.at(zmin, inverse, z)
+    np.maximum.at(zmax, inverse, z)
+    return inverse, zmin, zmax
+
+
+def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_step_m=0.25,
+                        pixel_m=0.1, min_points=100, split_radius=0.1):
+    """Cut low columns out of tall vertical regions (Alg. 4): a riser coplanar with a wall.
+
+    Each tall vertical region is rasterised in its own plane with *pixel_m* columns along
+    its horizontal direction; points of columns lower than *height_step_m* are cut out and
+    become new regions when a connected group of them holds more than *min_points*.
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int32
+    normals_r : ndarray (R, 3), region normals
+    tall : ndarray (R,) bool, the tall vertical regions to examine
+    """
+    labels = labels.copy()
+    cand = np.flatnonzero(tall[np.maximum(labels, 0)] & (labels >= 0))
+    if len(cand) == 0:
+        return labels
+    lab = labels[cand]
+    u = np.einsum("ij,ij->i", xyz[cand, :2], _horizontal_axis(normals_r[lab])[:, :2])
+    col = np.floor(u / pixel_m).astype(np.int64)
+    keys = lab.astype(np.int64) * (1 << 32) + (col - col.min())
+    inverse, zmin, zmax = _group_ranges(keys, xyz[cand, 2])
+    low = (zmax - zmin)[inverse] < height_step_m
+    if not low.any():
+        return labels
+    cut = np.full(len(labels), -1, dtype=np.int32)
+    cut[cand[low]] = labels[cand[low]]
+    comp = connected_components_within(cut, index, distance, split_radius)
+    comp = relabel(comp, min_points=min_points + 1)
+    moved = comp >= 0
+    labels[moved] = labels.max() + 1 + comp[moved]
+    return relabel(labels)
+
+
+def regions_under_trajectory(xyz, labels, candidate, trajectory_xy, radius_m, step_m=0.5):
+    """Ids of *candidate* regions having points within *radius_m* (xy) of the trajectory."""
+    pts = np.flatnonzero(candidate[np.maximum(labels, 0)] & (labels >= 0))
+    if len(pts) == 0 or len(trajectory_xy) == 0:
+        return np.zeros(0, dtype=np.int32)
+    # resample the trajectory densely so gaps between positions do not miss regions
+    seg = np.diff(trajectory_xy, axis=0)
+    seglen = np.linalg.norm(seg, axis=1)
+    samples = [trajectory_xy[:1]]
+    for a, d, length in zip(trajectory_xy[:-1], seg, seglen):
+        m = max(1, int(np.ceil(length / step_m)))
+        samples.append(a + d * (np.arange(1, m + 1) / m)[:, None])
+    t = np.concatenate(samples)
+    tree = cKDTree(xyz[pts, :2])
+    hits = tree.query_ball_point(t, r=radius_m, workers=-1)
+    idx = np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])) if len(hits) else []
+    return np.unique(labels[pts[np.asarray(idx, dtype=np.int64)]]) if len(idx) else np.zeros(0, dtype=np.int32)
+
+
+def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory_xy, k=100, variance_threshold=0.0005,
+                             split_radius=0.1, min_points=25, trajectory_radius_m=1.5):
+    """Separate road from sidewalk inside the ground regions under the trajectory (Alg. 5).
+
+    Normal variance from *k* neighbours (of the same ground points); points above
+    *variance_threshold* (curbs, joints between slopes) are taken out, the rest is split
+    into connected parts, the taken-out points go back to the nearest part; parts under
+    the trajectory are road, the others sidewalk.
+
+    Returns
+    -------
+    labels : ndarray (N,) int32, with the ground regions replaced by the new parts
+    road_regions : ndarray of region ids that are road
+    """
+    labels = labels.copy()
+    in_ground = np.isin(labels, ground_regions)
+    pts = np.flatnonzero(in_ground)
+    if len(pts) < k + 1:
+        return labels, np.asarray(ground_regions, dtype=np.int32)
+    sub = xyz[pts]
+    tree = cKDTree(sub)
+    dist, idx = tree.query(sub, k=k + 1, workers=-1)
+    _, variance = pca_normals(sub, idx[:, 1:])
+    low = variance < variance_threshold
+    sub_labels = np.where(low, 0, -1).astype(np.int32)
+    # split the low-variance points with a short neighbour graph of their own
+    small_k = min(16, k)
+    radius = split_radius if np.ndim(split_radius) == 0 else np.asarray(split_radius)[pts]
+    comp = connected_components_within(sub_labels, idx[:, 1:small_k + 1], dist[:, 1:small_k + 1].astype(np.float32), radius)
+    comp = relabel(comp, min_points=min_points + 1)
+    parts = comp >= 0
+    if not parts.any():
+        return labels, np.asarray(ground_regions, dtype=np.int32)
+    # give every other point the part of its nearest point that has one
+    _, nearest = cKDTree(sub[parts]).query(sub[~parts], k=1, workers=-1)
+    comp[~parts] = comp[parts][nearest]
+    base = labels.max() + 1
+    labels[pts] = base + comp
+    new_ids = base + np.arange(comp.max() + 1)
+    cand = np.zeros(labels.max() + 1, dtype=bool)
+    cand[new_ids] = True
+    road = regions_under_trajectory(xyz, labels, cand, trajectory_xy, trajectory_radius_m)
+    # relabel compactly, carrying the road ids along
+    is_road_pt = np.isin(labels, road)
+    labels = relabel(labels)
+    road_regions = np.unique(labels[is_road_pt])
+    return labels, road_regions[road_regions >= 0]

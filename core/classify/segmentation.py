@@ -1,0 +1,197 @@
+"""Planar segmentation, split, adjacency and merge (paper sections 3.1.1-3.1.3).
+
+Regions are integer labels per point, -1 for "in no region". Every step is vectorised;
+the seeded collection loops over regions (not points), each pass O(remaining points).
+"""
+import numpy as np
+from scipy import sparse
+from scipy.sparse import csgraph
+
+__all__ = ["planar_segmentation", "split_regions", "region_adjacency", "region_planes",
+           "merge_regions", "relabel", "connected_components_within"]
+
+
+def relabel(labels, min_points=1):
+    """Renumber labels 0..R-1 by decreasing size; labels of fewer than *min_points* -> -1."""
+    labels = np.asarray(labels)
+    out = np.full(labels.shape, -1, dtype=np.int32)
+    valid = labels >= 0
+    if not valid.any():
+        return out
+    uniq, inverse, counts = np.unique(labels[valid], return_inverse=True, return_counts=True)
+    order = np.argsort(-counts, kind="stable")
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    keep = counts >= min_points
+    new = np.where(keep, rank, -1)
+    # ranks of kept labels are contiguous because sizes are sorted
+    out[valid] = new[inverse]
+    return out
+
+
+def planar_segmentation(xyz, normals, residual, normal_threshold_rad=0.5, distance_m=0.2,
+                        min_points=25, seed_max_residual=0.05, progress=None):
+    """Seeded planar region collection (Sec. 3.1.1).
+
+    Repeat: the unassigned point with the lowest residual is the seed; its region is every
+    unassigned point (anywhere in the cloud) whose normal is within *normal_threshold_rad*
+    of the seed's and whose distance to the seed's plane is below *distance_m*. A region
+    of more than *min_points* points is kept; otherwise its points stay unassigned but are
+    no longer seeds (so the loop ends). Complexity O(R N) for R seeds tried.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    normals : ndarray (N, 3), unit
+    residual : ndarray (N,)
+    normal_threshold_rad, distance_m : float
+    min_points : int
+    seed_max_residual : float
+        Points less planar than this are never seeds.
+    progress : callable(float), optional
+
+    Returns
+    -------
+    labels : ndarray (N,) int32, -1 for unassigned
+    """
+    n = len(xyz)
+    labels = np.full(n, -1, dtype=np.int32)
+    cos_t = np.cos(normal_threshold_rad)
+    # pool of unassigned points, compacted as it shrinks
+    pool = np.arange(n)
+    seedable = residual < seed_max_residual
+    seed_order = np.argsort(residual, kind="stable")
+    seed_order = seed_order[seedable[seed_order]]
+    is_seed_candidate = np.zeros(n, dtype=bool)
+    is_seed_candidate[seed_order] = True
+    p_pool, n_pool = xyz[pool], normals[pool].astype(np.float64)
+    cursor = 0
+    region = 0
+    n_candidates = len(seed_order)
+    while cursor < n_candidates:
+        seed = seed_order[cursor]
+        cursor += 1
+        if not is_seed_candidate[seed]:
+            continue
+        ns = normals[seed].astype(np.float64)
+        # Sec. 3.1.1: R_i = {P : N_s ~ N_j and |R_s perp P_j| < d}
+        ok = (np.abs(n_pool @ ns) >= cos_t) & (np.abs((p_pool - xyz[seed]) @ ns) < distance_m)
+        members = pool[ok]
+        is_seed_candidate[members] = False
+        is_seed_candidate[seed] = False
+        if len(members) > min_points:
+            labels[members] = region
+            region += 1
+            keep = ~ok
+            pool, p_pool, n_pool = pool[keep], p_pool[keep], n_pool[keep]
+        if progress and cursor % 64 == 0:
+            progress(cursor / n_candidates)
+    return labels
+
+
+def connected_components_within(labels, index, distance, radius):
+    """Connected components of the graph "same label and closer than *radius*".
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int, -1 = excluded
+    index, distance : ndarray (N, k) neighbour graph (see normals.knn)
+    radius : float or ndarray (N,)
+        Edge length limit, per point when an array (an edge is kept when shorter than
+        the larger radius of its two ends).
+
+    Returns
+    -------
+    comp : ndarray (N,) int32, component id; -1 where labels is -1
+    """
+    n = len(labels)
+    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
+    cols = index.ravel()
+    r = np.asarray(radius, dtype=np.float32)
+    limit = np.maximum(r[rows], r[cols]) if r.ndim else r
+    keep = (distance.ravel() < limit) & (labels[rows] == labels[cols]) & (labels[rows] >= 0)
+    graph = sparse.coo_matrix((np.ones(int(keep.sum()), dtype=np.int8), (rows[keep], cols[keep])), shape=(n, n))
+    _, comp = csgraph.connected_components(graph, directed=False)
+    comp = comp.astype(np.int32)
+    comp[labels < 0] = -1
+    return comp
+
+
+def split_regions(labels, index, distance, radius_m, min_points):
+    """Split (Alg. 1): connected components inside each region; keep those > min_points.
+
+    Components are found on the k-nearest-neighbour graph limited to edges shorter than
+    *radius_m* (a scalar, or one radius per point when adapting to density).
+    """
+    comp = connected_components_within(labels, index, distance, radius_m)
+    return relabel(comp, min_points=min_points + 1)
+
+
+def region_adjacency(labels, index, distance, max_distance_m, min_links=1):
+    """Adjacent regions (Alg. 3): pairs linked by a k-nearest-neighbour edge.
+
+    Returns
+    -------
+    pairs : ndarray (E, 2) int32, i < j
+    links : ndarray (E,) int, number of point links between the two regions
+    """
+    n = len(labels)
+    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
+    cols = index.ravel()
+    a, b = labels[rows], labels[cols]
+    ok = (a >= 0) & (b >= 0) & (a != b) & (distance.ravel() < max_distance_m)
+    a, b = a[ok], b[ok]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    if len(lo) == 0:
+        return np.zeros((0, 2), dtype=np.int32), np.zeros(0, dtype=np.int64)
+    key = lo.astype(np.int64) * (int(labels.max()) + 1) + hi
+    uniq, counts = np.unique(key, return_counts=True)
+    m = int(labels.max()) + 1
+    pairs = np.column_stack([uniq // m, uniq % m]).astype(np.int32)
+    keep = counts >= min_links
+    return pairs[keep], counts[keep]
+
+
+def region_planes(xyz, labels, n_regions=None):
+    """Least-squares plane of every region from per-region moments (bincount).
+
+    Returns
+    -------
+    centroid : ndarray (R, 3)
+    normal : ndarray (R, 3), unit, n_z >= 0
+    eigenvalues : ndarray (R, 3), ascending
+    count : ndarray (R,)
+    """
+    valid = labels >= 0
+    lab = labels[valid]
+    pts = xyz[valid]
+    r = int(n_regions if n_regions is not None else (lab.max() + 1 if len(lab) else 0))
+    count = np.bincount(lab, minlength=r).astype(np.float64)
+    safe = np.maximum(count, 1)
+    centroid = np.column_stack([np.bincount(lab, pts[:, i], minlength=r) for i in range(3)]) / safe[:, None]
+    d = pts - centroid[lab]
+    cov = np.empty((r, 3, 3))
+    for i in range(3):
+        for j in range(i, 3):
+            cov[:, i, j] = cov[:, j, i] = np.bincount(lab, d[:, i] * d[:, j], minlength=r) / safe
+    evals, evecs = np.linalg.eigh(cov)
+    normal = evecs[:, :, 0]
+    normal *= np.where(normal[:, 2:3] < 0, -1.0, 1.0)
+    return centroid, normal, evals, count
+
+
+def merge_regions(labels, pairs, normals, normal_threshold_rad):
+    """Merge (Alg. 2): components of "adjacent and normals within the threshold"."""
+    r = int(labels.max()) + 1 if (labels >= 0).any() else 0
+    if r == 0:
+        return labels.copy()
+    if len(pairs):
+        cosang = np.abs(np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]]))
+        ok = cosang >= np.cos(normal_threshold_rad)
+        e = pairs[ok]
+    else:
+        e = np.zeros((0, 2), dtype=np.int32)
+    graph = sparse.coo_matrix((np.ones(len(e), dtype=np.int8), (e[:, 0], e[:, 1])), shape=(r, r))
+    _, comp = csgraph.connected_components(graph, directed=False)
+    out = np.where(labels >= 0, comp[np.maximum(labels, 0)], -1)
+    return relabel(out)

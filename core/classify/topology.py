@@ -1,0 +1,120 @@
+"""Final topological classification (paper section 3.3, Figs. 9-11).
+
+Each preliminary tread and riser-or-curb is verified against a library of elementary
+adjacency graphs kept as data (``core/data/graph_library.json``); unverified ones become
+'other'. Then the ground elements not connected to the ground network (the component of
+the road) are dropped to 'other'.
+"""
+import json
+import os
+
+import numpy as np
+from scipy import sparse
+from scipy.sparse import csgraph
+
+__all__ = ["load_library", "verify", "GROUND_PRELIM"]
+
+_LIBRARY = os.path.join(os.path.dirname(os.path.dirname(__file__)), "data", "graph_library.json")
+GROUND_PRELIM = ("road", "sidewalk", "curb", "tread", "riser", "ramp")
+
+
+def load_library(path=None):
+    """Read a graph library; see the shipped file for its layout."""
+    from ..errors import InputError
+
+    path = path or _LIBRARY
+    try:
+        with open(path, encoding="utf-8") as fh:
+            lib = json.load(fh)
+        for g in lib["graphs"]:
+            if not isinstance(g["class"], str) or not isinstance(g["neighbours"], list):
+                raise ValueError("each graph needs 'class' and a list 'neighbours'")
+        lib.setdefault("candidates", {})
+        lib.setdefault("neighbour_aliases", {})
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"Graph library '{path}' is not valid ({exc}).") from exc
+    return lib
+
+
+def _neighbour_sets(n_regions, pairs):
+    nbrs = [set() for _ in range(n_regions)]
+    for a, b in pairs:
+        nbrs[a].add(int(b))
+        nbrs[b].add(int(a))
+    return nbrs
+
+
+def _matches(graph_neighbours, available):
+    """True when the multiset *graph_neighbours* is covered by the neighbour classes.
+
+    *available* maps class -> number of neighbouring regions of that class.
+    """
+    need = {}
+    for c in graph_neighbours:
+        need[c] = need.get(c, 0) + 1
+    return all(available.get(c, 0) >= k for c, k in need.items())
+
+
+def verify(prelim, pairs, library=None):
+    """Topological verification and ground connectivity.
+
+    Parameters
+    ----------
+    prelim : ndarray (R,) of str, preliminary classes (see geometric.PRELIM)
+    pairs : ndarray (E, 2), adjacent regions
+    library : dict, optional (load_library())
+
+    Returns
+    -------
+    final : ndarray (R,) of str among GROUND_PRELIM + ('other',)
+    report : dict, counts of verified and rejected elements
+    """
+    library = library or load_library()
+    r = len(prelim)
+    nbrs = _neighbour_sets(r, pairs)
+    aliases = library["neighbour_aliases"]
+    final = prelim.copy()
+    report = {"verified": {}, "rejected": {}}
+    by_class = {}
+    for g in library["graphs"]:
+        by_class.setdefault(g["class"], []).append(g["neighbours"])
+    for rid in range(r):
+        cand = library["candidates"].get(prelim[rid])
+        if cand is None:
+            continue
+        available = {}
+        for nb in nbrs[rid]:
+            for c in aliases.get(prelim[nb], [prelim[nb]]):
+                available[c] = available.get(c, 0) + 1
+        chosen = next((c for c in cand if any(_matches(g, available) for g in by_class.get(c, []))), None)
+        if chosen is None:
+            final[rid] = "other"
+            report["rejected"][prelim[rid]] = report["rejected"].get(prelim[rid], 0) + 1
+        else:
+            final[rid] = chosen
+            report["verified"][chosen] = report["verified"].get(chosen, 0) + 1
+    final = drop_unconnected(final, pairs, report)
+    return final, report
+
+
+def drop_unconnected(classes, pairs, report=None):
+    """Ground elements outside the road's connected component become 'other' (Sec. 3.3.3)."""
+    r = len(classes)
+    ground = np.isin(classes, GROUND_PRELIM)
+    if not ground.any():
+        return classes
+    e = pairs[ground[pairs[:, 0]] & ground[pairs[:, 1]]] if len(pairs) else np.zeros((0, 2), int)
+    graph = sparse.coo_matrix((np.ones(len(e), dtype=np.int8), (e[:, 0], e[:, 1])), shape=(r, r))
+    _, comp = csgraph.connected_components(graph, directed=False)
+    roads = np.flatnonzero(classes == "road")
+    if len(roads):
+        keep_comp = np.unique(comp[roads])
+    else:  # no road: keep the largest ground component
+        sizes = np.bincount(comp[ground], minlength=comp.max() + 1)
+        keep_comp = [int(np.argmax(sizes))]
+    drop = ground & ~np.isin(comp, keep_comp)
+    out = classes.copy()
+    out[drop] = "other"
+    if report is not None:
+        report["dropped_unconnected"] = int(drop.sum())
+    return out
