@@ -10,6 +10,8 @@ import logging
 import os
 import sys
 
+import numpy as np
+
 __all__ = ["main", "build_parser"]
 
 log = logging.getLogger("urban_ground")
@@ -76,6 +78,52 @@ def _cmd_info(args):
     return 0
 
 
+def _cmd_classify(args):
+    from .core.classify import PARAM_DOCS, classify_file, load_params
+
+    if args.help_params:
+        for name, doc in PARAM_DOCS.items():
+            print(f"{name}: {doc}")
+        return 0
+    if not args.input or not args.output:
+        raise _usage("classify needs INPUT and --output")
+    overrides = {"topology": False} if args.geometry_only else {}
+    params = load_params(args.config, **overrides)
+    result = classify_file(args.input, args.output, trajectory=args.trajectory, params=params,
+                           progress=_Progress("classifying"))
+    for msg in result.messages:
+        print(f"note: {msg}", file=sys.stderr)
+    counts = np.bincount(result.classification, minlength=256)
+    from .core import classes as C
+
+    n = len(result.classification)
+    print(f"Classified {n} points in {sum(result.seconds.values()):.1f} s -> {os.path.abspath(args.output)}")
+    for code, name in C.CLASS_NAMES.items():
+        print(f"  {name:9s} {counts[code]:9d}  {100.0 * counts[code] / n:6.2f} %")
+    return 0
+
+
+def _cmd_evaluate(args):
+    from .core.metrics import evaluate_files, format_confusion, format_table
+
+    ev = evaluate_files(args.prediction, args.reference, args.reference_field)
+    if args.json:
+        print(json.dumps({"classes": ev.as_rows(), "confusion": ev.confusion.tolist(),
+                          "labels": list(ev.labels), "points": ev.n_points}, indent=1))
+    else:
+        print(format_table(ev, title=f"{os.path.basename(args.prediction)} against "
+                                     f"{os.path.basename(args.reference)} ({ev.n_points} points)", paper=True))
+        print()
+        print(format_confusion(ev))
+    return 0
+
+
+def _usage(msg):
+    from .core.errors import InputError
+
+    return InputError(msg)
+
+
 def build_parser():
     from .core.synthetic.scenes import SCENE_KINDS
 
@@ -98,6 +146,29 @@ def build_parser():
                         "larger gives fewer points")
     p.add_argument("--output-dir", required=True, help="folder for the scene's files (created if missing)")
     p.set_defaults(func=_cmd_sample)
+
+    p = sub.add_parser("classify", help="classify the ground of a street scan (road, sidewalk, curb, tread, riser, ramp)",
+                       description="Classify a LAS/LAZ street scan (Balado et al. 2018 and beyond). Writes every "
+                                   "input point with its class in 'classification' and its region in 'region'.")
+    p.add_argument("input", nargs="?", help="LAS or LAZ file in a projected CRS (metres)")
+    p.add_argument("--trajectory", help="scanner trajectory CSV (time,x,y,z; columns by name); without one "
+                                        "the road is found from the scan alone")
+    p.add_argument("--output", help="classified LAS/LAZ to write (never the input)")
+    p.add_argument("--config", help="JSON or TOML file of parameters (see --help-params)")
+    p.add_argument("--geometry-only", action="store_true",
+                   help="skip the topological verification (the paper's ablation, Fig. 16)")
+    p.add_argument("--help-params", action="store_true", help="list every parameter with its default's source")
+    p.set_defaults(func=_cmd_classify)
+
+    p = sub.add_parser("evaluate", help="precision, recall and F1 per class against a reference cloud",
+                       description="Score a classified cloud against a reference with the same points "
+                                   "(paper Eqs. 2-4, layout of its Tables 5-9) and print a confusion matrix.")
+    p.add_argument("prediction", help="classified LAS/LAZ")
+    p.add_argument("--reference", required=True, help="reference LAS/LAZ with the same points in the same order")
+    p.add_argument("--reference-field", default="classification",
+                   help="dimension of the reference holding its classes (default classification)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_cmd_evaluate)
 
     p = sub.add_parser("info", help="describe a LAS/LAZ file (points, format, dimensions, CRS, extent)")
     p.add_argument("input", help="LAS or LAZ file")

@@ -30,8 +30,10 @@ class UrbanGroundProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802
         # Algorithm modules import only qgis at module level, so the provider loads even
         # when open3d or laspy is missing; canExecute() then tells the user what to install.
+        from .classify import ClassifyAlgorithm
         from .cloud_info import CloudInfoAlgorithm
+        from .evaluate import EvaluateAlgorithm
         from .sample_scene import SampleSceneAlgorithm
 
-        for alg in (SampleSceneAlgorithm(), CloudInfoAlgorithm()):
+        for alg in (SampleSceneAlgorithm(), CloudInfoAlgorithm(), ClassifyAlgorithm(), EvaluateAlgorithm()):
             self.addAlgorithm(alg)

@@ -17,9 +17,9 @@ import numpy as np
 
 from .. import classes as C
 from ..errors import InputError
-from .params import ClassifierParams, load_params
+from .params import PARAM_DOCS, ClassifierParams, load_params
 
-__all__ = ["ClassifierParams", "load_params", "ClassificationResult", "classify_points", "classify_file",
+__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_file",
            "STAGES"]
 
 log = logging.getLogger(__name__)
@@ -50,6 +50,7 @@ class ClassificationResult:
     region_class: np.ndarray
     messages: list
     seconds: dict
+    region_prelim: np.ndarray = None
 
 
 class _Stages:
@@ -133,7 +134,13 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         split_radius = params.split_radius_m
 
     st.start("normals")
-    normals, residual = pca_normals(xyz, nb.index)
+    if params.adapt_to_density:
+        radius = np.maximum(params.normal_radius_m, 2.5 * spacing)[:, None]
+        weights = (nb.distance < radius) | (np.arange(nb.k)[None, :] < 8)
+        normals, residual = pca_normals(xyz, nb.index, weights=weights)
+        del weights
+    else:
+        normals, residual = pca_normals(xyz, nb.index)
 
     st.start("segmentation")
     labels = seg.planar_segmentation(xyz, normals, residual, params.segment_normal_threshold_rad,
@@ -145,9 +152,10 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
 
     st.start("merge")
     adj_cap = params.adjacency_max_distance_m
-    pairs, _ = seg.region_adjacency(labels, nb.index, nb.distance, adj_cap)
-    _, normal_r, _, _ = seg.region_planes(xyz, labels)
-    labels = seg.merge_regions(labels, pairs, normal_r, params.merge_normal_threshold_rad)
+    centroid_r, normal_r, _, _ = seg.region_planes(xyz, labels)
+    pairs, offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, adj_cap, centroid_r, normal_r)
+    labels = seg.merge_regions(labels, pairs, normal_r, params.merge_normal_threshold_rad, offsets,
+                               params.merge_max_offset_m)
 
     st.start("coplanar")
     centroid_r, normal_r, _, count_r = seg.region_planes(xyz, labels)
@@ -175,6 +183,7 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         ground = cand[np.argsort(-count_r[cand])[:1]]
         messages.append(f"no trajectory: took the largest horizontal surface ({int(count_r[ground[0]])} points) "
                         f"as the ground under the vehicle")
+    ground_pts = np.isin(labels, ground)
     labels, road_regions = refine.road_sidewalk_refinement(
         xyz, labels, ground, traj_xy if traj_xy is not None else np.zeros((0, 2)),
         params.k_variance, params.variance_threshold, split_radius, params.min_region_points,
@@ -185,15 +194,24 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         road_regions = parts[np.argsort(-sizes)[:1]]
         messages.append(f"no trajectory: road = the largest part after the road-sidewalk split "
                         f"({int(sizes.max())} points)")
+        traj_xy = _pseudo_trajectory(xyz[labels == road_regions[0], :2])
+        messages.append("no trajectory: assumed the vehicle drove along the main axis of that road part "
+                        "(a straight line); curved streets need a trajectory")
+    fixed = {int(r): "road" for r in road_regions}
+    if params.curb_profiles:
+        labels, fixed, curb_msg = _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy,
+                                                           params, nb, split_radius)
+        messages.append(curb_msg)
 
     st.start("geometric")
-    prelim, feat = geometric.geometric_classes(xyz, labels, params, road_regions,
+    prelim, feat = geometric.geometric_classes(xyz, labels, params, fixed,
                                                spacing if params.adapt_to_density else None)
     pairs, _ = seg.region_adjacency(labels, nb.index, nb.distance, adj_cap)
 
     st.start("topology")
     if params.topology:
-        final, report = topology.verify(prelim, pairs, topology.load_library(params.graph_library or None))
+        final, report = topology.verify(prelim, pairs, topology.load_library(params.graph_library or None),
+                                        exclude=("curb",) if params.curb_profiles else ())
         messages.append(f"topology: verified {report['verified']}, rejected {report['rejected']}, "
                         f"{report.get('dropped_unconnected', 0)} elements not connected to the ground dropped")
     else:
@@ -206,7 +224,65 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
     st.finish()
     return ClassificationResult(classification=cls, region=labels.astype(np.int32), region_class=final,
-                                messages=messages, seconds=st.seconds)
+                                messages=messages, seconds=st.seconds, region_prelim=prelim)
+
+
+def _pseudo_trajectory(road_xy):
+    """A straight line along the main axis of the road's points, end to end."""
+    centre = road_xy.mean(axis=0)
+    _, _, vt = np.linalg.svd(road_xy - centre, full_matrices=False)
+    axis = vt[0]
+    u = (road_xy - centre) @ axis
+    return np.array([centre + u.min() * axis, centre + u.max() * axis])
+
+
+def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, params, nb, split_radius):
+    """Cut the ground at the curb lines: inside is road, outside sidewalk; curb faces apart.
+
+    Returns new labels, the fixed classes of regions ({region: 'road' | 'curb'}) and a
+    message for the log.
+    """
+    from . import curbs
+    from .segmentation import connected_components_within, relabel
+
+    s, t = curbs.trajectory_frame(xyz[:, :2], traj_xy)
+    g = np.flatnonzero(ground_pts)
+    lines = curbs.find_curb_lines(s[g], t[g], xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
+    left = lines.at(1, s[g])
+    right = lines.at(-1, s[g])
+    left = np.where(np.isfinite(left), left, np.inf)
+    right = np.where(np.isfinite(right), right, np.inf)
+    inside = (t[g] < left) & (t[g] > -right)
+    curb = curbs.curb_points(s, t, xyz[:, 2], lines, band_m=params.curb_band_m)
+    labels = labels.copy()
+    base = int(labels.max()) + 1
+    road_id, curb_left, curb_right = base, base + 1, base + 2
+    labels[g[inside]] = road_id
+    # ground outside the curbs that the refinement had called road becomes sidewalk parts
+    was_road = np.isin(labels[g], road_regions) & ~inside
+    if was_road.any():
+        tmp = np.full(len(labels), -1, dtype=np.int32)
+        tmp[g[was_road]] = 0
+        comp = connected_components_within(tmp, nb.index, nb.distance, split_radius)
+        labels[g[was_road]] = base + 3 + comp[g[was_road]]
+    labels[curb & (t >= 0)] = curb_left
+    labels[curb & (t < 0)] = curb_right
+    keep_road = labels == road_id
+    keep_cl, keep_cr = labels == curb_left, labels == curb_right
+    labels = relabel(labels)
+    fixed = {}
+    for mask, cls in ((keep_road, "road"), (keep_cl, "curb"), (keep_cr, "curb")):
+        ids = np.unique(labels[mask])
+        for rid in ids[ids >= 0]:
+            fixed[int(rid)] = cls
+    found = {side: float(np.mean(lines.found[side])) for side in (1, -1)}
+    heights = {side: float(np.nanmedian(lines.top_z[side] - lines.foot_z[side])) if lines.found[side].any() else None
+               for side in (1, -1)}
+    msg = (f"curb profiles: left curb measured on {100 * found[1]:.0f} % of the street "
+           f"(median {heights[1] if heights[1] is None else round(heights[1], 3)} m), right on "
+           f"{100 * found[-1]:.0f} % (median {heights[-1] if heights[-1] is None else round(heights[-1], 3)} m); "
+           f"{int(curb.sum())} curb points")
+    return labels, fixed, msg
 
 
 def _region_z_range(xyz, labels, r):

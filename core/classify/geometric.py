@@ -101,8 +101,10 @@ def narrow_regions(xyz, labels, regions, passage_width_m=1.2, pixel_m=0.1, spaci
     return out
 
 
-def geometric_classes(xyz, labels, params, road_regions, spacing=None):
+def geometric_classes(xyz, labels, params, fixed, spacing=None):
     """Preliminary class of every region (Fig. 6) and the region planes.
+
+    *fixed* maps regions whose class is already known (road, curb) to it.
 
     Returns
     -------
@@ -120,10 +122,11 @@ def geometric_classes(xyz, labels, params, road_regions, spacing=None):
     height = stretch_heights(xyz, labels, normal, np.flatnonzero(vertical), params.height_stretch_m)
     prelim[vertical & (height < params.max_step_height_m)] = "riser_or_curb"
     prelim[vertical & ~(height < params.max_step_height_m)] = "hve"
-    hz = np.flatnonzero(horizontal)
+    hz = np.array([r_ for r_ in np.flatnonzero(horizontal) if int(r_) not in fixed], dtype=np.int64)
     narrow = narrow_regions(xyz, labels, hz, params.passage_width_m, params.width_pixel_m,
                             spacing if params.adapt_to_density else None)
     for rid in hz:
         prelim[rid] = "tread" if narrow.get(int(rid), False) else "sidewalk"
-    prelim[np.asarray(road_regions, dtype=np.int64)] = "road"
+    for rid, cls in fixed.items():
+        prelim[rid] = cls
     return prelim, {"normal": normal, "tilt_deg": tilt, "height_m": height, "count": count, "centroid": centroid}

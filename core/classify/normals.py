@@ -61,7 +61,7 @@ def knn(xyz, k, tree=None, chunk=500_000, progress=None):
     return Neighbourhood(tree=tree, index=index, distance=distance)
 
 
-def pca_normals(xyz, index, chunk=200_000):
+def pca_normals(xyz, index, chunk=200_000, weights=None):
     """PCA normal and residual of every point from its neighbours.
 
     The normal is the eigenvector of the smallest eigenvalue of the neighbourhood's
@@ -73,6 +73,8 @@ def pca_normals(xyz, index, chunk=200_000):
     xyz : ndarray (N, 3)
     index : ndarray (N, k) int
         Neighbours of each point; the point itself is added.
+    weights : ndarray (N, k) bool or float, optional
+        Which neighbours count (for a radius-limited neighbourhood inside the k nearest).
 
     Returns
     -------
@@ -86,8 +88,15 @@ def pca_normals(xyz, index, chunk=200_000):
         sl = slice(start, start + chunk)
         nb = np.concatenate([np.arange(start, min(start + chunk, n))[:, None], index[sl]], axis=1)
         pts = xyz[nb]                                   # (c, k+1, 3)
-        centred = pts - pts.mean(axis=1, keepdims=True)
-        cov = np.einsum("cki,ckj->cij", centred, centred) / nb.shape[1]
+        if weights is None:
+            centred = pts - pts.mean(axis=1, keepdims=True)
+            cov = np.einsum("cki,ckj->cij", centred, centred) / nb.shape[1]
+        else:
+            w = np.concatenate([np.ones((len(nb), 1)), np.asarray(weights[sl], dtype=np.float64)], axis=1)
+            wsum = w.sum(axis=1, keepdims=True)
+            mean = np.einsum("ck,cki->ci", w, pts) / wsum
+            centred = pts - mean[:, None, :]
+            cov = np.einsum("ck,cki,ckj->cij", w, centred, centred) / wsum[:, :, None]
         evals, evecs = np.linalg.eigh(cov)              # ascending eigenvalues
         nrm = evecs[:, :, 0]
         nrm *= np.where(nrm[:, 2:3] < 0, -1.0, 1.0)

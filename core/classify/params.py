@@ -38,6 +38,10 @@ class ClassifierParams:
     the other, closer than this (Alg. 3 uses k nearest; the cap keeps far fragments apart)."""
     merge_normal_threshold_rad: float = 0.2
     """Max angle between two adjacent regions' normals to merge them (Table 4: nth = 0.2 rad)."""
+    merge_max_offset_m: float = 0.05
+    """Beyond the paper: two adjacent regions merge only if they also meet in one plane
+    (median offset at their contact below this). Without it, parallel treads a riser apart
+    and the sidewalk below them merge into one region and the treads are lost."""
     # --- 3.1.4 coplanar refinement --------------------------------------------------------
     coplanar_height_step_m: float = 0.25
     """Columns of a tall vertical region lower than this are cut out (Table 4: hs = 0.25 m)."""
@@ -78,6 +82,21 @@ class ClassifierParams:
     """A point left in no region takes the class of the nearest region point closer than
     this, else 'other' (METHOD.md section 1)."""
     # --- beyond the paper -----------------------------------------------------------------------
+    curb_profiles: bool = True
+    """Find curbs and the road edge from height profiles across the trajectory (see
+    core/classify/curbs.py): curbs down to 3 cm, lowered and occluded stretches bridged
+    along the street. False keeps the paper's variance break alone (Alg. 5)."""
+    normal_radius_m: float = 0.1
+    """With adapt_to_density: normals use only the k nearest within max(this, 2.5 x the local
+    point spacing), at least 8 of them, so a normal on a 16 cm riser is not averaged with
+    the treads around it (k = 50 spans several steps where the scan is dense)."""
+    min_curb_height_m: float = 0.025
+    """Smallest height step taken as a curb by the profiles (3 cm curbs are found; the
+    paper misses curbs under 5 cm)."""
+    curb_band_m: float = 0.06
+    """Half-width of the band around a curb line whose points between road and sidewalk
+    level are curb (the face and bevel of the stone). Chosen on the street scene of seed 1
+    (F1 0.90 there; 0.12 m gave 0.84)."""
     adapt_to_density: bool = True
     """Scale the split radius and raster pixels with the local point spacing where the cloud
     is sparser than they assume (the paper's future work: results fall far from the
@@ -107,6 +126,10 @@ class ClassifierParams:
             "passage_width_m": 0 < self.passage_width_m <= 20,
             "width_pixel_m": 0.01 <= self.width_pixel_m <= 2,
             "fragment_max_distance_m": 0 <= self.fragment_max_distance_m <= 5,
+            "min_curb_height_m": 0.005 <= self.min_curb_height_m <= 0.3,
+            "curb_band_m": 0.01 <= self.curb_band_m <= 1,
+            "normal_radius_m": 0.01 <= self.normal_radius_m <= 5,
+            "merge_max_offset_m": 0 < self.merge_max_offset_m <= 5,
         }
         for name, ok in checks.items():
             if not ok:

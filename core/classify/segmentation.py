@@ -8,7 +8,7 @@ from scipy import sparse
 from scipy.sparse import csgraph
 
 __all__ = ["planar_segmentation", "split_regions", "region_adjacency", "region_planes",
-           "merge_regions", "relabel", "connected_components_within"]
+           "contact_offsets", "merge_regions", "relabel", "connected_components_within"]
 
 
 def relabel(labels, min_points=1):
@@ -180,14 +180,51 @@ def region_planes(xyz, labels, n_regions=None):
     return centroid, normal, evals, count
 
 
-def merge_regions(labels, pairs, normals, normal_threshold_rad):
-    """Merge (Alg. 2): components of "adjacent and normals within the threshold"."""
+def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, normal):
+    """Median distance, at their contact, of each adjacent region's points to the other's plane.
+
+    For every k-nearest-neighbour link from a point of region A to a point of region B,
+    the distance of the B point to A's plane (and vice versa); the median per pair.
+    Two pieces of one surface give ~0; two treads a riser apart give the riser height.
+
+    Returns
+    -------
+    pairs : ndarray (E, 2), offsets : ndarray (E,)
+    """
+    n = len(labels)
+    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
+    cols = index.ravel()
+    a, b = labels[rows], labels[cols]
+    ok = (a >= 0) & (b >= 0) & (a != b) & (distance.ravel() < max_distance_m)
+    rows, cols, a, b = rows[ok], cols[ok], a[ok], b[ok]
+    if len(a) == 0:
+        return np.zeros((0, 2), dtype=np.int32), np.zeros(0)
+    off = np.abs(np.einsum("ij,ij->i", xyz[cols] - centroid[a], normal[a]))
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    m = int(labels.max()) + 1
+    key = lo.astype(np.int64) * m + hi
+    order = np.lexsort((off, key))
+    key, off = key[order], off[order]
+    uniq, start, count = np.unique(key, return_index=True, return_counts=True)
+    med = off[start + count // 2]
+    return np.column_stack([uniq // m, uniq % m]).astype(np.int32), med
+
+
+def merge_regions(labels, pairs, normals, normal_threshold_rad, offsets=None, max_offset_m=None):
+    """Merge (Alg. 2): components of "adjacent and normals within the threshold".
+
+    With *offsets* (see :func:`contact_offsets`) two regions must also meet in one plane
+    (offset below *max_offset_m*): parallel surfaces a step apart, such as two treads or a
+    tread and the sidewalk, are adjacent with similar normals but are not one surface.
+    """
     r = int(labels.max()) + 1 if (labels >= 0).any() else 0
     if r == 0:
         return labels.copy()
     if len(pairs):
         cosang = np.abs(np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]]))
         ok = cosang >= np.cos(normal_threshold_rad)
+        if offsets is not None and max_offset_m is not None:
+            ok &= offsets < max_offset_m
         e = pairs[ok]
     else:
         e = np.zeros((0, 2), dtype=np.int32)

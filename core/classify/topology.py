@@ -55,7 +55,7 @@ def _matches(graph_neighbours, available):
     return all(available.get(c, 0) >= k for c, k in need.items())
 
 
-def verify(prelim, pairs, library=None):
+def verify(prelim, pairs, library=None, exclude=()):
     """Topological verification and ground connectivity.
 
     Parameters
@@ -63,6 +63,8 @@ def verify(prelim, pairs, library=None):
     prelim : ndarray (R,) of str, preliminary classes (see geometric.PRELIM)
     pairs : ndarray (E, 2), adjacent regions
     library : dict, optional (load_library())
+    exclude : iterable of str
+        Classes not to verify regions as (curbs when they were found another way).
 
     Returns
     -------
@@ -82,6 +84,7 @@ def verify(prelim, pairs, library=None):
         cand = library["candidates"].get(prelim[rid])
         if cand is None:
             continue
+        cand = [c for c in cand if c not in exclude]
         available = {}
         for nb in nbrs[rid]:
             for c in aliases.get(prelim[nb], [prelim[nb]]):

@@ -1,0 +1,186 @@
+"""Curb lines from lateral height profiles across the trajectory (beyond the paper).
+
+The paper finds curbs as low vertical regions and separates road from sidewalk by a
+normal-variance break; both fail where the curb is low (< 5 cm, the paper's own
+limit), lowered at a crossing (no break: the sidewalks join the road) or hidden behind
+parked cars. Here the ground is put in the trajectory's frame (s along, t across, left
+positive), a height profile is taken across it every metre, and the curb on each side is
+the first step up of at least ``min_curb_height_m`` going out from the vehicle. Curb
+positions are then cleaned and interpolated along the street, so a lowered or occluded
+stretch inherits the line of its neighbours. Complexity O(N log N).
+"""
+import dataclasses
+import warnings
+
+import numpy as np
+from scipy.ndimage import median_filter
+from scipy.spatial import cKDTree
+
+__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points"]
+
+
+def _densify(traj_xy, step_m):
+    seg = np.diff(traj_xy, axis=0)
+    seglen = np.linalg.norm(seg, axis=1)
+    keep = seglen > 1e-6
+    traj_xy = np.concatenate([traj_xy[:1], traj_xy[1:][keep]])
+    seg, seglen = seg[keep], seglen[keep]
+    s0 = np.concatenate([[0.0], np.cumsum(seglen)])
+    stations = np.arange(0.0, s0[-1] + 1e-9, step_m)
+    xy = np.column_stack([np.interp(stations, s0, traj_xy[:, k]) for k in range(2)])
+    seg_idx = np.clip(np.searchsorted(s0, stations, side="right") - 1, 0, len(seg) - 1)
+    tangent = seg[seg_idx] / seglen[seg_idx, None]
+    return stations, xy, tangent
+
+
+def trajectory_frame(xy, traj_xy, step_m=0.25):
+    """Station s (m along) and signed offset t (m, left positive) of points *xy* (N, 2)."""
+    stations, samples, tangent = _densify(np.asarray(traj_xy, dtype=np.float64), step_m)
+    _, i = cKDTree(samples).query(xy, workers=-1)
+    d = xy - samples[i]
+    s = stations[i] + np.einsum("ij,ij->i", d, tangent[i])
+    t = tangent[i, 0] * d[:, 1] - tangent[i, 1] * d[:, 0]
+    return s, t
+
+
+@dataclasses.dataclass
+class CurbLines:
+    """Curb offset per station bin and side (+1 left, -1 right).
+
+    offset[side] : (S,) distance of the curb face from the trajectory (m, positive), NaN
+    where the side has no curb; foot_z/top_z: road and sidewalk level beside it; found:
+    bins where a step was measured (not interpolated).
+    """
+
+    s0: float
+    ds: float
+    offset: dict
+    foot_z: dict
+    top_z: dict
+    found: dict
+
+    def at(self, side, s, what="offset"):
+        arr = getattr(self, "offset" if what == "offset" else what)[side]
+        centres = self.s0 + (np.arange(len(arr)) + 0.5) * self.ds
+        ok = np.isfinite(arr)
+        if not ok.any():
+            return np.full(np.shape(s), np.nan)
+        return np.interp(s, centres[ok], arr[ok])
+
+
+def _profile_medians(sbin, tbin, z, n_s, n_t):
+    """Median z per (s, t) cell as an (n_s, n_t) array (NaN where empty)."""
+    key = sbin * n_t + tbin
+    order = np.argsort(key, kind="stable")
+    k, zz = key[order], z[order]
+    uniq, start, count = np.unique(k, return_index=True, return_counts=True)
+    # median by sorting z within each cell: lexsort on (z, key)
+    o2 = np.lexsort((zz, k))
+    zs = zz[o2]
+    mid = start + (count - 1) // 2
+    med = 0.5 * (zs[mid] + zs[start + count // 2])
+    out = np.full(n_s * n_t, np.nan)
+    out[uniq] = med
+    return out.reshape(n_s, n_t)
+
+
+def _ffill(a, limit):
+    """Forward-fill NaNs along axis 1, at most *limit* cells."""
+    out = a.copy()
+    last = np.where(np.isfinite(a[:, :1]), a[:, :1], np.nan)
+    gap = np.zeros((a.shape[0], 1))
+    for j in range(a.shape[1]):
+        col = a[:, j:j + 1]
+        fin = np.isfinite(col)
+        gap = np.where(fin, 0, gap + 1)
+        last = np.where(fin, col, last)
+        out[:, j:j + 1] = np.where(fin, col, np.where(gap <= limit, last, np.nan))
+    return out
+
+
+def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=1.0, dt=0.05,
+                    max_offset_m=15.0, rise_window_m=0.2, level_window_m=0.5, smooth_bins=11,
+                    outlier_m=0.3, min_found_share=0.2):
+    """Curb line on each side of the trajectory from ground points (s, t, z).
+
+    Returns
+    -------
+    CurbLines
+    """
+    s0 = float(np.floor(s.min()))
+    n_s = int(np.ceil((s.max() - s0) / ds)) + 1
+    n_t = int(np.ceil(max_offset_m / dt))
+    w = max(1, int(round(rise_window_m / dt)))
+    lvl = max(2, int(round(level_window_m / dt)))
+    lines = {"offset": {}, "foot_z": {}, "top_z": {}, "found": {}}
+    for side in (1, -1):
+        m = (t * side >= 0) & (np.abs(t) < max_offset_m)
+        sb = np.floor((s[m] - s0) / ds).astype(np.int64)
+        tb = np.floor(np.abs(t[m]) / dt).astype(np.int64)
+        prof = _ffill(_profile_medians(sb, tb, z[m], n_s, n_t), limit=w)
+        # rise[j] = level just outside j minus level at j; a curb is the first j (going
+        # out) where the rise exceeds the minimum and the outer level stays up
+        pad = np.full((n_s, w + lvl + 1), np.nan)
+        p = np.concatenate([prof, pad], axis=1)
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells beyond the data
+            rise = p[:, w:w + n_t] - prof
+            outer = np.nanmedian(np.stack([p[:, w + k:w + k + n_t] for k in range(lvl)]), axis=0) - prof
+        step = (rise > min_curb_height_m) & (outer > min_curb_height_m) & (outer < max_curb_height_m)
+        # the road near the vehicle (first 0.5 m) is never a curb
+        step[:, : int(0.5 / dt)] = False
+        has = step.any(axis=1)
+        j = np.argmax(step, axis=1)
+        rows = np.arange(n_s)
+        jj = np.clip(j, 0, n_t - 1)
+        foot = np.where(has, prof[rows, jj], np.nan)
+        top = np.where(has, foot + outer[rows, jj], np.nan)
+        # the face is where the profile first passes half-way from foot to top
+        ahead = np.stack([p[rows, np.clip(jj + k, 0, p.shape[1] - 1)] for k in range(w + 2)], axis=1)
+        with np.errstate(invalid="ignore"):
+            past = ahead > (0.5 * (foot + top))[:, None]
+        k_mid = np.where(past.any(axis=1), np.argmax(past, axis=1), w)
+        offset = np.where(has, (j + k_mid) * dt, np.nan)
+        found = has.copy()
+        if found.mean() < min_found_share:
+            offset[:] = np.nan
+            found[:] = False
+        else:
+            med = _nan_median_filter(offset, smooth_bins)
+            bad = np.abs(offset - med) > outlier_m
+            offset[bad] = np.nan
+            found &= ~bad
+        lines["offset"][side] = offset
+        lines["foot_z"][side] = np.where(found, foot, np.nan)
+        lines["top_z"][side] = np.where(found, top, np.nan)
+        lines["found"][side] = found
+    return CurbLines(s0=s0, ds=ds, **lines)
+
+
+def _nan_median_filter(a, size):
+    filled = a.copy()
+    ok = np.isfinite(a)
+    if not ok.any():
+        return a
+    idx = np.arange(len(a))
+    filled[~ok] = np.interp(idx[~ok], idx[ok], a[ok])
+    return median_filter(filled, size=size, mode="nearest")
+
+
+def curb_points(s, t, z, lines, band_m=0.12, margin_m=0.006):
+    """Points on the face or edge of a curb: near the line, between road and sidewalk level.
+
+    Returns
+    -------
+    mask : ndarray (N,) bool
+    """
+    mask = np.zeros(len(s), dtype=bool)
+    for side in (1, -1):
+        off = lines.at(side, s)
+        foot = lines.at(side, s, "foot_z")
+        top = lines.at(side, s, "top_z")
+        near = np.abs(t * side - off) < band_m
+        with np.errstate(invalid="ignore"):
+            between = (z > foot + margin_m) & (z < top - margin_m)
+        mask |= near & between & np.isfinite(off)
+    return mask
