@@ -171,7 +171,7 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     horizontal = geometric.tilt_deg(normal_r) <= params.horizontal_max_tilt_deg
     if trajectory_xyz is not None and len(trajectory_xyz) >= 2:
         traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
-        ground = refine.regions_under_trajectory(xyz, labels, horizontal, traj_xy, params.trajectory_radius_m)
+        ground = refine.regions_under_trajectory(xyz, labels, horizontal, trajectory_xyz, params.trajectory_radius_m)
         if len(ground) == 0:
             raise InputError("No horizontal surface lies under the trajectory: it is probably in another CRS "
                              "or belongs to another scan; check it, or run without a trajectory.")
@@ -185,7 +185,7 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
                         f"as the ground under the vehicle")
     ground_pts = np.isin(labels, ground)
     labels, road_regions = refine.road_sidewalk_refinement(
-        xyz, labels, ground, traj_xy if traj_xy is not None else np.zeros((0, 2)),
+        xyz, labels, ground, trajectory_xyz if traj_xy is not None else np.zeros((0, 3)),
         params.k_variance, params.variance_threshold, split_radius, params.min_region_points,
         params.trajectory_radius_m)
     if traj_xy is None:
@@ -211,7 +211,8 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     st.start("topology")
     if params.topology:
         final, report = topology.verify(prelim, pairs, topology.load_library(params.graph_library or None),
-                                        exclude=("curb",) if params.curb_profiles else ())
+                                        exclude=("curb",) if params.curb_profiles else (),
+                                        area_m2=feat["area_m2"])
         messages.append(f"topology: verified {report['verified']}, rejected {report['rejected']}, "
                         f"{report.get('dropped_unconnected', 0)} elements not connected to the ground dropped")
     else:
@@ -222,9 +223,30 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
     cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
     cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
+    if params.detect_ramps and traj_xy is not None:
+        from . import curbs, ramps
+
+        s_pts, _ = curbs.trajectory_frame(xyz[:, :2], traj_xy)
+        tangent = _trajectory_tangent(xyz[:, :2], traj_xy)
+        on_ramp = ramps.detect_ramps(xyz, cls, normals, s_pts, tangent, nb.index, nb.distance, C.ROAD, C.SIDEWALK,
+                                     params.ramp_min_slope, params.ramp_max_slope, params.ramp_min_rise_m)
+        cls[on_ramp] = C.RAMP
+        if on_ramp.any():
+            messages.append(f"ramps: {int(on_ramp.sum())} points on ramps between levels")
     st.finish()
     return ClassificationResult(classification=cls, region=labels.astype(np.int32), region_class=final,
                                 messages=messages, seconds=st.seconds, region_prelim=prelim)
+
+
+def _trajectory_tangent(xy, traj_xy, step_m=0.25):
+    """Unit direction of the trajectory nearest to each point, (N, 2)."""
+    from scipy.spatial import cKDTree
+
+    from .curbs import _densify
+
+    _, samples, tangent = _densify(np.asarray(traj_xy, dtype=np.float64), step_m)
+    _, i = cKDTree(samples).query(xy, workers=-1)
+    return tangent[i]
 
 
 def _pseudo_trajectory(road_xy):

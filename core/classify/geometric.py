@@ -8,7 +8,7 @@ from scipy import ndimage
 
 from .refine import _horizontal_axis
 
-__all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes"]
+__all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
 
 #: preliminary classes (strings keep the graph library readable)
 PRELIM = ("road", "sidewalk", "tread", "riser_or_curb", "hve", "other")
@@ -127,6 +127,30 @@ def geometric_classes(xyz, labels, params, fixed, spacing=None):
                             spacing if params.adapt_to_density else None)
     for rid in hz:
         prelim[rid] = "tread" if narrow.get(int(rid), False) else "sidewalk"
+    area = region_areas(xyz, labels, r, params.width_pixel_m, spacing if params.adapt_to_density else None)
     for rid, cls in fixed.items():
         prelim[rid] = cls
-    return prelim, {"normal": normal, "tilt_deg": tilt, "height_m": height, "count": count, "centroid": centroid}
+    return prelim, {"normal": normal, "tilt_deg": tilt, "height_m": height, "count": count, "centroid": centroid,
+                    "area_m2": area}
+
+
+def region_areas(xyz, labels, n_regions, pixel_m=0.1, spacing=None):
+    """Plan area of each region: occupied xy cells of *pixel_m* (of the local spacing when
+    coarser), in m^2. O(N log N)."""
+    ok = labels >= 0
+    lab = labels[ok]
+    px = np.full(len(lab), pixel_m)
+    if spacing is not None:
+        px = np.maximum(pixel_m, spacing[ok])
+    # one pixel size per region: the median of its points' sizes
+    order = np.argsort(lab, kind="stable")
+    counts = np.bincount(lab, minlength=n_regions)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    sorted_px = px[order]
+    med = np.array([np.median(sorted_px[s:s + c]) if c else pixel_m for s, c in zip(starts, counts)])
+    size = med[lab]
+    cell = np.floor(xyz[ok, :2] / size[:, None]).astype(np.int64)
+    key = np.stack([lab.astype(np.int64), cell[:, 0], cell[:, 1]], axis=1)
+    uniq = np.unique(key, axis=0)
+    n_cells = np.bincount(uniq[:, 0], minlength=n_regions)
+    return n_cells * med ** 2

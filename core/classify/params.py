@@ -86,6 +86,16 @@ class ClassifierParams:
     """Find curbs and the road edge from height profiles across the trajectory (see
     core/classify/curbs.py): curbs down to 3 cm, lowered and occluded stretches bridged
     along the street. False keeps the paper's variance break alone (Alg. 5)."""
+    detect_ramps: bool = True
+    """Find ramps between levels (class 68) from the running slope of the sidewalk
+    relative to the street's grade (core/classify/ramps.py)."""
+    ramp_min_slope: float = 0.035
+    """Smallest running slope, relative to the street grade, of a ramp (fraction). METHOD.md
+    calls ramps walkable slopes of about 4-12 %; 3.5 % leaves room for normal noise."""
+    ramp_max_slope: float = 0.14
+    """Largest running slope of a ramp (fraction); steeper walkable ground is not a ramp."""
+    ramp_min_rise_m: float = 0.15
+    """A ramp joins two levels: it rises at least this much (a curb ramp rises <= the curb)."""
     normal_radius_m: float = 0.1
     """With adapt_to_density: normals use only the k nearest within max(this, 2.5 x the local
     point spacing), at least 8 of them, so a normal on a 16 cm riser is not averaged with
@@ -129,6 +139,9 @@ class ClassifierParams:
             "min_curb_height_m": 0.005 <= self.min_curb_height_m <= 0.3,
             "curb_band_m": 0.01 <= self.curb_band_m <= 1,
             "normal_radius_m": 0.01 <= self.normal_radius_m <= 5,
+            "ramp_min_slope": 0 < self.ramp_min_slope < self.ramp_max_slope,
+            "ramp_max_slope": self.ramp_min_slope < self.ramp_max_slope <= 1,
+            "ramp_min_rise_m": 0 <= self.ramp_min_rise_m <= 10,
             "merge_max_offset_m": 0 < self.merge_max_offset_m <= 5,
         }
         for name, ok in checks.items():

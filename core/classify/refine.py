@@ -60,26 +60,51 @@ def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_st
     return relabel(labels)
 
 
-def regions_under_trajectory(xyz, labels, candidate, trajectory_xy, radius_m, step_m=0.5):
-    """Ids of *candidate* regions having points within *radius_m* (xy) of the trajectory."""
+def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_m=0.5, min_depth_m=1.2,
+                             low_band_m=0.5):
+    """Ids of *candidate* regions with points within *radius_m* (xy) below the trajectory.
+
+    Only points within *low_band_m* of the lowest candidate point near each position
+    count (so the hood of a car parked beside the vehicle is not road), and, when the
+    trajectory has heights, at least *min_depth_m* below the scanner.
+
+    Parameters
+    ----------
+    trajectory : ndarray (M, 2) or (M, 3)
+    """
     pts = np.flatnonzero(candidate[np.maximum(labels, 0)] & (labels >= 0))
-    if len(pts) == 0 or len(trajectory_xy) == 0:
+    trajectory = np.asarray(trajectory, dtype=np.float64)
+    if len(pts) == 0 or len(trajectory) == 0:
         return np.zeros(0, dtype=np.int32)
+    if trajectory.shape[1] == 2:
+        trajectory = np.column_stack([trajectory, np.full(len(trajectory), np.nan)])
     # resample the trajectory densely so gaps between positions do not miss regions
-    seg = np.diff(trajectory_xy, axis=0)
-    seglen = np.linalg.norm(seg, axis=1)
-    samples = [trajectory_xy[:1]]
-    for a, d, length in zip(trajectory_xy[:-1], seg, seglen):
+    seg = np.diff(trajectory, axis=0)
+    seglen = np.linalg.norm(seg[:, :2], axis=1)
+    samples = [trajectory[:1]]
+    for a, d, length in zip(trajectory[:-1], seg, seglen):
         m = max(1, int(np.ceil(length / step_m)))
         samples.append(a + d * (np.arange(1, m + 1) / m)[:, None])
     t = np.concatenate(samples)
     tree = cKDTree(xyz[pts, :2])
-    hits = tree.query_ball_point(t, r=radius_m, workers=-1)
-    idx = np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])) if len(hits) else []
-    return np.unique(labels[pts[np.asarray(idx, dtype=np.int64)]]) if len(idx) else np.zeros(0, dtype=np.int32)
+    hits = tree.query_ball_point(t[:, :2], r=radius_m, workers=-1)
+    chosen = []
+    for pos, h in zip(t, hits):
+        if not h:
+            continue
+        h = pts[np.asarray(h, dtype=np.int64)]
+        z = xyz[h, 2]
+        keep = z < z.min() + low_band_m  # the lowest surface near the vehicle is the road
+        if np.isfinite(pos[2]):
+            keep &= z < pos[2] - min_depth_m
+        h = h[keep]
+        chosen.append(h)
+    if not chosen:
+        return np.zeros(0, dtype=np.int32)
+    return np.unique(labels[np.concatenate(chosen)])
 
 
-def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory_xy, k=100, variance_threshold=0.0005,
+def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory, k=100, variance_threshold=0.0005,
                              split_radius=0.1, min_points=25, trajectory_radius_m=1.5):
     """Separate road from sidewalk inside the ground regions under the trajectory (Alg. 5).
 
@@ -120,7 +145,7 @@ def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory_xy, k=100, 
     new_ids = base + np.arange(comp.max() + 1)
     cand = np.zeros(labels.max() + 1, dtype=bool)
     cand[new_ids] = True
-    road = regions_under_trajectory(xyz, labels, cand, trajectory_xy, trajectory_radius_m)
+    road = regions_under_trajectory(xyz, labels, cand, trajectory, trajectory_radius_m)
     # relabel compactly, carrying the road ids along
     is_road_pt = np.isin(labels, road)
     labels = relabel(labels)

@@ -29,7 +29,9 @@ def load_library(path=None):
         for g in lib["graphs"]:
             if not isinstance(g["class"], str) or not isinstance(g["neighbours"], list):
                 raise ValueError("each graph needs 'class' and a list 'neighbours'")
-        lib.setdefault("candidates", {})
+            g.setdefault("from", [g["class"]])
+            g.setdefault("forbid", [])
+        lib.setdefault("fallback", {})
         lib.setdefault("neighbour_aliases", {})
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise InputError(f"Graph library '{path}' is not valid ({exc}).") from exc
@@ -44,19 +46,21 @@ def _neighbour_sets(n_regions, pairs):
     return nbrs
 
 
-def _matches(graph_neighbours, available):
-    """True when the multiset *graph_neighbours* is covered by the neighbour classes.
-
-    *available* maps class -> number of neighbouring regions of that class.
-    """
+def _matches(graph, available, area):
+    """True when the neighbour classes cover the graph's and hold none it forbids."""
     need = {}
-    for c in graph_neighbours:
+    for c in graph["neighbours"]:
         need[c] = need.get(c, 0) + 1
-    return all(available.get(c, 0) >= k for c, k in need.items())
+    if any(available.get(c, 0) < k for c, k in need.items()):
+        return False
+    if any(available.get(c, 0) for c in graph["forbid"]):
+        return False
+    limit = graph.get("max_area_m2")
+    return limit is None or (area is not None and area <= limit)
 
 
-def verify(prelim, pairs, library=None, exclude=()):
-    """Topological verification and ground connectivity.
+def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
+    """Topological verification and ground connectivity (Sec. 3.3.3).
 
     Parameters
     ----------
@@ -65,11 +69,17 @@ def verify(prelim, pairs, library=None, exclude=()):
     library : dict, optional (load_library())
     exclude : iterable of str
         Classes not to verify regions as (curbs when they were found another way).
+    area_m2 : ndarray (R,), optional
+        Area of each region, for graphs with a size limit.
 
     Returns
     -------
     final : ndarray (R,) of str among GROUND_PRELIM + ('other',)
     report : dict, counts of verified and rejected elements
+
+    Notes
+    -----
+    O(R + E) for R regions and E adjacencies (graphs are small and fixed).
     """
     library = library or load_library()
     r = len(prelim)
@@ -77,25 +87,24 @@ def verify(prelim, pairs, library=None, exclude=()):
     aliases = library["neighbour_aliases"]
     final = prelim.copy()
     report = {"verified": {}, "rejected": {}}
-    by_class = {}
-    for g in library["graphs"]:
-        by_class.setdefault(g["class"], []).append(g["neighbours"])
+    graphs = [g for g in library["graphs"] if g["class"] not in exclude]
     for rid in range(r):
-        cand = library["candidates"].get(prelim[rid])
-        if cand is None:
+        mine = [g for g in graphs if prelim[rid] in g["from"]]
+        if not mine:
             continue
-        cand = [c for c in cand if c not in exclude]
         available = {}
         for nb in nbrs[rid]:
             for c in aliases.get(prelim[nb], [prelim[nb]]):
                 available[c] = available.get(c, 0) + 1
-        chosen = next((c for c in cand if any(_matches(g, available) for g in by_class.get(c, []))), None)
-        if chosen is None:
-            final[rid] = "other"
-            report["rejected"][prelim[rid]] = report["rejected"].get(prelim[rid], 0) + 1
+        area = None if area_m2 is None else float(area_m2[rid])
+        match = next((g for g in mine if _matches(g, available, area)), None)
+        if match is None:
+            final[rid] = library["fallback"].get(prelim[rid], "other")
+            if final[rid] != prelim[rid]:
+                report["rejected"][prelim[rid]] = report["rejected"].get(prelim[rid], 0) + 1
         else:
-            final[rid] = chosen
-            report["verified"][chosen] = report["verified"].get(chosen, 0) + 1
+            final[rid] = match["class"]
+            report["verified"][match["class"]] = report["verified"].get(match["class"], 0) + 1
     final = drop_unconnected(final, pairs, report)
     return final, report
 

@@ -1,0 +1,103 @@
+"""Ramps between levels (class 68), beyond the paper.
+
+A ramp is walkable ground whose slope along its run differs from the street's own grade
+by about 4-12 % (METHOD.md section 2). The paper's tilt test (0-15 degrees horizontal)
+puts ramps with the sidewalk, and planar segmentation merges them with the levels they
+join, so ramps are found per point: the surface gradient of each sidewalk point (from its
+normal, averaged over its neighbours) is compared with the street's grade at the same
+station, and connected runs that rise enough and do not touch the road become ramps.
+A curb ramp (the sidewalk's dip to a lowered curb) touches the road and stays sidewalk.
+"""
+import numpy as np
+
+from .segmentation import connected_components_within
+
+__all__ = ["street_grade", "detect_ramps"]
+
+
+def street_grade(s_road, z_road, ds=2.0, smooth=5):
+    """Grade dz/ds of the road along the trajectory: per-bin medians, differentiated.
+
+    Returns a function s -> grade (fraction).
+    """
+    s0 = np.floor(s_road.min())
+    b = np.floor((s_road - s0) / ds).astype(np.int64)
+    nb = b.max() + 1
+    order = np.lexsort((z_road, b))
+    bs, zs = b[order], z_road[order]
+    uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
+    med = zs[start + count // 2]
+    centres = s0 + (uniq + 0.5) * ds
+    if len(uniq) < 3:
+        return lambda s: np.zeros(np.shape(s))
+    grade = np.gradient(med, centres)
+    if smooth > 1 and len(grade) >= smooth:
+        kernel = np.ones(smooth) / smooth
+        grade = np.convolve(np.pad(grade, smooth // 2, mode="edge"), kernel, mode="valid")[: len(centres)]
+    return lambda s: np.interp(s, centres, grade)
+
+
+def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, walk_code,
+                 min_slope=0.035, max_slope=0.14, min_rise_m=0.15, min_run_m=2.0, road_clearance_m=0.5,
+                 radius_m=0.2, cross_allowance=0.025):
+    """Points of *walk_code* that lie on a ramp.
+
+    Parameters
+    ----------
+    xyz : (N, 3); cls : (N,) codes; normals : (N, 3) unit
+    s : (N,) station along the trajectory; tangent_xy : (N, 2) trajectory direction at each point
+    index, distance : k-nearest-neighbour graph
+    min_slope, max_slope : fractions of the running slope relative to the street grade
+    min_rise_m, min_run_m : a ramp rises at least this much over at least this run
+    road_clearance_m : runs closer than this to the road are curb ramps, not ramps
+    cross_allowance : cross slope (fraction) that ordinary sidewalks have and that does not count
+
+    Returns
+    -------
+    mask : (N,) bool
+    """
+    walk = cls == walk_code
+    road = cls == road_code
+    if walk.sum() < 50 or road.sum() < 50:
+        return np.zeros(len(cls), dtype=bool)
+    nz = np.maximum(np.abs(normals[:, 2]), 1e-3)
+    g = -normals[:, :2] / nz[:, None] * np.sign(normals[:, 2:3] + 1e-12)
+    # average the gradient over walkable neighbours to beat the noise of single normals
+    nbw = walk[index] & (distance < radius_m)
+    gsum = (g[index] * nbw[..., None]).sum(axis=1) + g
+    g_mean = gsum / (nbw.sum(axis=1) + 1)[:, None]
+    grade = street_grade(s[road], xyz[road, 2])(s)
+    along = np.einsum("ij,ij->i", g_mean, tangent_xy) - grade
+    across = tangent_xy[:, 0] * g_mean[:, 1] - tangent_xy[:, 1] * g_mean[:, 0]
+    # sidewalks slope up to ~2 % across for drainage: only slope beyond that counts across
+    across_excess = np.maximum(np.abs(across) - cross_allowance, 0.0)
+    slope = np.hypot(along, across_excess)
+    cand = walk & (slope >= min_slope) & (np.hypot(along, across) <= max_slope)
+    labels = np.where(cand, 0, -1).astype(np.int32)
+    comp = connected_components_within(labels, index, distance, radius_m)
+    out = np.zeros(len(cls), dtype=bool)
+    ids = np.unique(comp[comp >= 0])
+    if len(ids) == 0:
+        return out
+    from scipy.spatial import cKDTree
+
+    road_tree = cKDTree(xyz[road, :2])
+    for cid in ids:
+        pts = np.flatnonzero(comp == cid)
+        if len(pts) < 30:
+            continue
+        p = xyz[pts]
+        direction = g_mean[pts].mean(axis=0)
+        norm = np.linalg.norm(direction)
+        if norm == 0:
+            continue
+        u = p[:, :2] @ (direction / norm)
+        run = np.percentile(u, 98) - np.percentile(u, 2)
+        rise = np.percentile(p[:, 2], 98) - np.percentile(p[:, 2], 2)
+        if run < min_run_m or rise < min_rise_m:
+            continue
+        d_road, _ = road_tree.query(p[:, :2], k=1, distance_upper_bound=road_clearance_m)
+        if np.isfinite(d_road).any():
+            continue
+        out[pts] = True
+    return out
