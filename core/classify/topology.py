@@ -46,14 +46,18 @@ def _neighbour_sets(n_regions, pairs):
     return nbrs
 
 
-def _matches(graph, available, area):
-    """True when the neighbour classes cover the graph's and hold none it forbids."""
+def _matches(graph, available, present, area):
+    """True when the neighbour classes cover the graph's and hold none it forbids.
+
+    *available*: class -> count with aliases expanded (a riser-or-curb counts as either);
+    *present*: the neighbours' own classes, for 'forbid' (a riser-or-curb is no curb yet).
+    """
     need = {}
     for c in graph["neighbours"]:
         need[c] = need.get(c, 0) + 1
     if any(available.get(c, 0) < k for c, k in need.items()):
         return False
-    if any(available.get(c, 0) for c in graph["forbid"]):
+    if any(c in present for c in graph["forbid"]):
         return False
     limit = graph.get("max_area_m2")
     return limit is None or (area is not None and area <= limit)
@@ -96,8 +100,9 @@ def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
         for nb in nbrs[rid]:
             for c in aliases.get(prelim[nb], [prelim[nb]]):
                 available[c] = available.get(c, 0) + 1
+        present = {prelim[nb] for nb in nbrs[rid]}
         area = None if area_m2 is None else float(area_m2[rid])
-        match = next((g for g in mine if _matches(g, available, area)), None)
+        match = next((g for g in mine if _matches(g, available, present, area)), None)
         if match is None:
             final[rid] = library["fallback"].get(prelim[rid], "other")
             if final[rid] != prelim[rid]:

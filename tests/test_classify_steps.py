@@ -1,0 +1,153 @@
+"""Each step of the classifier on small constructed clouds with a known answer."""
+import numpy as np
+import pytest
+
+from urban_ground.core import InputError
+from urban_ground.core.classify import curbs, geometric, refine, segmentation as seg, topology
+from urban_ground.core.classify.normals import knn, pca_normals
+from urban_ground.core.classify.params import ClassifierParams, load_params
+
+RNG = np.random.default_rng(42)
+
+
+def grid(x0, x1, y0, y1, step, z=lambda x, y: 0 * x, noise=0.002):
+    x, y = np.meshgrid(np.arange(x0, x1, step), np.arange(y0, y1, step), indexing="ij")
+    x, y = x.ravel(), y.ravel()
+    return np.column_stack([x, y, z(x, y) + RNG.normal(0, noise, len(x))])
+
+
+def wall(x0, x1, y, z0, z1, step, noise=0.002):
+    x, z = np.meshgrid(np.arange(x0, x1, step), np.arange(z0, z1, step), indexing="ij")
+    x, z = x.ravel(), z.ravel()
+    return np.column_stack([x, y + RNG.normal(0, noise, len(x)), z])
+
+
+def test_defaults_are_the_papers_table_4():
+    p = ClassifierParams()
+    assert (p.k_normals, p.segment_normal_threshold_rad, p.segment_distance_m, p.min_region_points) == (50, 0.5, 0.2, 25)
+    assert (p.split_radius_m, p.merge_normal_threshold_rad, p.coplanar_min_points, p.k_variance) == (0.1, 0.2, 100, 100)
+    assert (p.variance_threshold, p.coplanar_height_step_m, p.passage_width_m) == (0.0005, 0.25, 1.2)
+
+
+def test_config_files(tmp_path):
+    (tmp_path / "a.toml").write_text("[segmentation]\nk_normals = 30\n[topology]\ntopology = false\n")
+    p = load_params(tmp_path / "a.toml")
+    assert p.k_normals == 30 and p.topology is False
+    (tmp_path / "b.json").write_text('{"k_normal": 30}')
+    with pytest.raises(InputError, match="Unknown parameter.*k_normal"):
+        load_params(tmp_path / "b.json")
+    (tmp_path / "c.json").write_text('{"segment_distance_m": -1}')
+    with pytest.raises(InputError, match="segment_distance_m = -1.0 is out of range"):
+        load_params(tmp_path / "c.json")
+    (tmp_path / "d.json").write_text('{"k_normals": 2.5}')
+    with pytest.raises(InputError, match="wrong type"):
+        load_params(tmp_path / "d.json")
+    (tmp_path / "e.json").write_text('{not json')
+    with pytest.raises(InputError, match="cannot be parsed"):
+        load_params(tmp_path / "e.json")
+
+
+def test_pca_normals_and_residual_of_planes():
+    flat = grid(0, 2, 0, 2, 0.05)
+    vertical = wall(0, 2, 3.0, 0, 2, 0.05)
+    xyz = np.concatenate([flat, vertical])
+    nb = knn(xyz, 20)
+    n, r = pca_normals(xyz, nb.index)
+    inner = (flat[:, 0] > 0.2) & (flat[:, 0] < 1.8) & (flat[:, 1] > 0.2) & (flat[:, 1] < 1.8)
+    assert np.all(n[: len(flat)][inner, 2] > 0.99)
+    assert np.median(np.abs(n[len(flat):, 1])) > 0.99
+    assert np.median(r[: len(flat)][inner]) < 0.005
+    np.testing.assert_allclose(geometric.tilt_deg(np.array([[0, 0, 1], [1, 0, 0], [0, 1, 1]])), [0, 90, 45], atol=1e-9)
+
+
+def test_segmentation_split_and_merge():
+    a = grid(0, 2, 0, 2, 0.05)                       # a floor
+    b = grid(4, 6, 0, 2, 0.05)                       # the same plane, 2 m away: split separates it
+    w = wall(0, 2, 2.0, 0.05, 1.5, 0.05)             # a wall
+    xyz = np.concatenate([a, b, w])
+    nb = knn(xyz, 20)
+    n, r = pca_normals(xyz, nb.index)
+    lab = seg.planar_segmentation(xyz, n, r, 0.5, 0.2, 25)
+    floors = lab[: len(a) + len(b)]
+    main = np.bincount(floors[floors >= 0]).argmax()
+    assert np.mean(floors[: len(a)] == main) > 0.9 and np.mean(floors[len(a):] == main) > 0.9  # collected anywhere
+    sp = seg.split_regions(lab, nb.index, nb.distance, 0.1, 25)
+    la, lb, lw = np.bincount(sp[: len(a)][sp[: len(a)] >= 0]).argmax(), np.bincount(sp[len(a):len(a) + len(b)][sp[len(a):len(a) + len(b)] >= 0]).argmax(), np.bincount(sp[-len(w):][sp[-len(w):] >= 0]).argmax()
+    assert len({la, lb, lw}) == 3
+    # merge: one floor cut in two labels merges back; two treads a riser apart do not
+    floor = grid(0, 4, 0, 1, 0.05)
+    upper = grid(0, 4, 1.0, 1.3, 0.05, z=lambda x, y: 0 * x + 0.16)
+    xyz = np.concatenate([floor, upper])
+    labels = np.concatenate([np.where(floor[:, 0] < 2, 0, 1), np.full(len(upper), 2)]).astype(np.int32)
+    nb = knn(xyz, 30)
+    cen, nrm, _, _ = seg.region_planes(xyz, labels)
+    pairs, offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, 0.3, cen, nrm)
+    merged = seg.merge_regions(labels, pairs, nrm, 0.2, offsets, 0.05)
+    assert merged[0] == merged[len(floor) - 1]
+    assert merged[0] != merged[-1]
+    unguarded = seg.merge_regions(labels, pairs, nrm, 0.2)  # the paper's merge alone joins them
+    assert unguarded[0] == unguarded[-1]
+
+
+def test_coplanar_refinement_cuts_a_riser_out_of_a_wall():
+    left = wall(0, 2, 0.0, 0, 3, 0.04)
+    right = wall(3, 5, 0.0, 0, 3, 0.04)
+    riser = wall(2, 3, 0.0, 0, 0.16, 0.02)          # bottom riser in the wall's plane
+    xyz = np.concatenate([left, right, riser])
+    labels = np.zeros(len(xyz), dtype=np.int32)    # merged into one vertical region
+    nb = knn(xyz, 20)
+    normals_r = np.array([[0.0, 1.0, 0.0]])
+    out = refine.coplanar_refinement(xyz, labels, normals_r, np.array([True]), nb.index, nb.distance,
+                                     0.25, 0.1, 50, 0.1)
+    r_riser = out[-len(riser):]
+    main = np.bincount(r_riser[r_riser >= 0]).argmax()
+    assert main != out[0] and np.mean(r_riser == main) > 0.8  # the 0.1 m columns on the wall edges stay
+    assert np.mean(out[: len(left)] == out[0]) > 0.98
+
+
+@pytest.mark.parametrize("height", [0.10, 0.03])
+def test_curb_profile_finds_the_curb(height):
+    road = grid(0, 30, -3.5, 3.0, 0.05, z=lambda x, y: 0.01 * x - 0.02 * np.abs(y))
+    # the road edge is 6 cm below the crown (2 % camber over 3 m); the curb rises from there
+    side = grid(0, 30, 3.02, 6, 0.05, z=lambda x, y: 0.01 * x - 0.06 + height + 0.02 * (y - 3.0))
+    xyz = np.concatenate([road, side])
+    traj = np.array([[0.0, -1.5], [30.0, -1.5]])
+    s, t = curbs.trajectory_frame(xyz[:, :2], traj)
+    lines = curbs.find_curb_lines(s, t, xyz[:, 2], min_curb_height_m=0.02)
+    offset = np.nanmedian(lines.offset[1])
+    assert offset == pytest.approx(4.5, abs=0.06)   # the curb is 4.5 m left of the trajectory
+    measured = np.nanmedian(lines.top_z[1] - lines.foot_z[1])
+    assert measured == pytest.approx(height, abs=0.012)
+    assert np.all(np.isnan(lines.offset[-1]))      # no curb on the right
+
+
+def test_width_test_tells_treads_from_sidewalks():
+    strip = grid(0, 3, 0, 0.35, 0.03)
+    square = grid(10, 13, 0, 3, 0.03)
+    xyz = np.concatenate([strip, square])
+    labels = np.concatenate([np.zeros(len(strip)), np.ones(len(square))]).astype(np.int32)
+    narrow = geometric.narrow_regions(xyz, labels, [0, 1], passage_width_m=1.2, pixel_m=0.1)
+    assert narrow == {0: True, 1: False}
+
+
+def test_topology_library():
+    prelim = np.array(["road", "sidewalk", "riser_or_curb", "tread", "riser_or_curb", "tread", "riser_or_curb",
+                       "tread", "riser_or_curb", "sidewalk", "riser_or_curb"], dtype=object)
+    pairs = np.array([[0, 2], [1, 2],            # 2: curb between road and sidewalk
+                      [1, 4], [4, 3], [3, 6], [6, 5], [5, 10], [10, 9],  # sidewalk, 3 risers, 2 treads, a porch 9
+                      [7, 8], [7, 0]])            # 7, 8: a lonely tread and riser
+    final, report = topology.verify(prelim, pairs)
+    assert final[2] == "curb"
+    assert list(final[[3, 4, 5, 6]]) == ["tread", "riser", "tread", "riser"]
+    assert final[7] == "other" and final[8] == "other"
+    # the landing rule: a small level reached only by risers is a tread (porch, landing)
+    assert final[9] == "sidewalk"  # not small enough without an area
+    final, _ = topology.verify(prelim, pairs, area_m2=np.full(len(prelim), 3.0))
+    assert final[9] == "tread"
+
+
+def test_unconnected_ground_is_dropped():
+    classes = np.array(["road", "sidewalk", "sidewalk", "tread"], dtype=object)
+    pairs = np.array([[0, 1], [2, 3]])
+    out = topology.drop_unconnected(classes, pairs)
+    assert list(out) == ["road", "sidewalk", "other", "other"]
