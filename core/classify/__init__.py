@@ -183,7 +183,8 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         ground = cand[np.argsort(-count_r[cand])[:1]]
         messages.append(f"no trajectory: took the largest horizontal surface ({int(count_r[ground[0]])} points) "
                         f"as the ground under the vehicle")
-    ground_pts = np.isin(labels, ground)
+    # the curb profiles look at every horizontal surface, also sidewalks the split cut off
+    ground_pts = horizontal[np.maximum(labels, 0)] & (labels >= 0)
     labels, road_regions = refine.road_sidewalk_refinement(
         xyz, labels, ground, trajectory_xyz if traj_xy is not None else np.zeros((0, 3)),
         params.k_variance, params.variance_threshold, split_radius, params.min_region_points,

@@ -100,7 +100,7 @@ def _ffill(a, limit):
 
 def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=1.0, dt=0.05,
                     max_offset_m=15.0, rise_window_m=0.2, level_window_m=0.5, smooth_bins=11,
-                    outlier_m=0.3, min_found_share=0.2):
+                    outlier_m=0.3, min_found_share=0.2, max_level_above_road_m=0.6):
     """Curb line on each side of the trajectory from ground points (s, t, z).
 
     Returns
@@ -110,6 +110,19 @@ def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=
     s0 = float(np.floor(s.min()))
     n_s = int(np.ceil((s.max() - s0) / ds)) + 1
     n_t = int(np.ceil(max_offset_m / dt))
+    # keep the ground near road level: the road under the vehicle (|t| < 1 m) sets it per bin
+    sb_all = np.floor((s - s0) / ds).astype(np.int64)
+    under = np.abs(t) < 1.0
+    if under.any():
+        ref = np.full(n_s, np.nan)
+        order = np.lexsort((z[under], sb_all[under]))
+        bs, zs = sb_all[under][order], z[under][order]
+        uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
+        ref[uniq] = zs[start + count // 2]
+        ok = np.isfinite(ref)
+        ref = np.interp(np.arange(n_s), np.flatnonzero(ok), ref[ok])
+        low = z < ref[np.clip(sb_all, 0, n_s - 1)] + max_level_above_road_m
+        s, t, z = s[low], t[low], z[low]
     w = max(1, int(round(rise_window_m / dt)))
     lvl = max(2, int(round(level_window_m / dt)))
     lines = {"offset": {}, "foot_z": {}, "top_z": {}, "found": {}}
