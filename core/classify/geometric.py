@@ -6,7 +6,7 @@ riser-or-curb or high vertical element (by stretch-averaged height); else other.
 import numpy as np
 from scipy import ndimage
 
-from .refine import _horizontal_axis
+from .refine import _group_ranges, _horizontal_axis
 
 __all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
 
@@ -41,10 +41,7 @@ def stretch_heights(xyz, labels, normals_r, regions, stretch_m=0.5, min_points=3
     col = np.floor(u / stretch_m).astype(np.int64)
     key = lab.astype(np.int64) * (1 << 32) + (col - col.min())
     uniq, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
-    zmin = np.full(len(uniq), np.inf)
-    zmax = np.full(len(uniq), -np.inf)
-    np.minimum.at(zmin, inv, xyz[sel, 2])
-    np.maximum.at(zmax, inv, xyz[sel, 2])
+    _, zmin, zmax = _group_ranges(key, xyz[sel, 2])
     reg = (uniq >> 32).astype(np.int64)
     ok = cnt >= min_points
     sums = np.bincount(reg[ok], (zmax - zmin)[ok], minlength=r)
