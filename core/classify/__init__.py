@@ -276,6 +276,9 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, par
     left = np.where(np.isfinite(left), left, np.inf)
     right = np.where(np.isfinite(right), right, np.inf)
     inside = (t[g] < left) & (t[g] > -right)
+    level = curbs.road_level(s[g], t[g], xyz[g, 2])
+    if level is not None:  # only ground at road level: a car's roof between the curbs is no road
+        inside &= xyz[g, 2] < level(s[g]) + params.max_step_height_m
     curb = curbs.curb_points(s, t, xyz[:, 2], lines, band_m=params.curb_band_m)
     labels = labels.copy()
     base = int(labels.max()) + 1

@@ -16,7 +16,7 @@ import numpy as np
 from scipy.ndimage import median_filter
 from scipy.spatial import cKDTree
 
-__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points"]
+__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "road_level"]
 
 
 def _densify(traj_xy, step_m):
@@ -110,18 +110,10 @@ def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=
     s0 = float(np.floor(s.min()))
     n_s = int(np.ceil((s.max() - s0) / ds)) + 1
     n_t = int(np.ceil(max_offset_m / dt))
-    # keep the ground near road level: the road under the vehicle (|t| < 1 m) sets it per bin
-    sb_all = np.floor((s - s0) / ds).astype(np.int64)
-    under = np.abs(t) < 1.0
-    if under.any():
-        ref = np.full(n_s, np.nan)
-        order = np.lexsort((z[under], sb_all[under]))
-        bs, zs = sb_all[under][order], z[under][order]
-        uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
-        ref[uniq] = zs[start + count // 2]
-        ok = np.isfinite(ref)
-        ref = np.interp(np.arange(n_s), np.flatnonzero(ok), ref[ok])
-        low = z < ref[np.clip(sb_all, 0, n_s - 1)] + max_level_above_road_m
+    # keep the ground near road level (cars' roofs and benches are not profiles)
+    level = road_level(s, t, z, ds)
+    if level is not None:
+        low = z < level(s) + max_level_above_road_m
         s, t, z = s[low], t[low], z[low]
     w = max(1, int(round(rise_window_m / dt)))
     lvl = max(2, int(round(level_window_m / dt)))
@@ -168,6 +160,25 @@ def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=
         lines["top_z"][side] = np.where(found, top, np.nan)
         lines["found"][side] = found
     return CurbLines(s0=s0, ds=ds, **lines)
+
+
+def road_level(s, t, z, ds=1.0, under_m=1.0):
+    """Height of the road under the vehicle along the street: s -> z (None without points).
+
+    The median z of the points within *under_m* of the trajectory, per *ds* bin,
+    interpolated along s.
+    """
+    under = np.abs(t) < under_m
+    if not under.any():
+        return None
+    s0 = float(np.floor(s.min()))
+    b = np.floor((s[under] - s0) / ds).astype(np.int64)
+    order = np.lexsort((z[under], b))
+    bs, zs = b[order], z[under][order]
+    uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
+    centres = s0 + (uniq + 0.5) * ds
+    med = zs[start + count // 2]
+    return lambda q: np.interp(q, centres, med)
 
 
 def _nan_median_filter(a, size):
