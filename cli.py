@@ -86,7 +86,9 @@ def _cmd_classify(args):
             print(f"{name}: {doc}")
         return 0
     if not args.input or not args.output:
-        raise _usage("classify needs INPUT and --output")
+        from .core.errors import InputError
+
+        raise InputError("classify needs INPUT and --output OUT.laz (see --help)")
     overrides = {"topology": False} if args.geometry_only else {}
     params = load_params(args.config, **overrides)
     result = classify_file(args.input, args.output, trajectory=args.trajectory, params=params,
@@ -116,12 +118,6 @@ def _cmd_evaluate(args):
         print()
         print(format_confusion(ev))
     return 0
-
-
-def _usage(msg):
-    from .core.errors import InputError
-
-    return InputError(msg)
 
 
 def build_parser():

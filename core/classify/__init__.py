@@ -77,7 +77,6 @@ class _Stages:
         if self.name is not None:
             self.seconds[self.name] = time.perf_counter() - self.t0
             self.done += STAGES[self.name]
-            self.report(0.0) if False else None
             self.name = None
 
 
@@ -293,11 +292,19 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, par
         labels[g[was_road]] = base + 3 + comp[g[was_road]]
     labels[curb & (t >= 0)] = curb_left
     labels[curb & (t < 0)] = curb_right
-    keep_road = labels == road_id
+    elevated_id = base + 3 + int(labels.max()) + 1
+    if level is not None:
+        # whatever the refinement left in road parts above road level (a car's roof
+        # beside the vehicle that joined the ground) is not road
+        in_road = np.isin(labels, list(road_regions) + [road_id])
+        high = in_road & (xyz[:, 2] > level(s) + params.max_step_height_m)
+        labels[high] = elevated_id
+    keep_road = np.isin(labels, list(road_regions) + [road_id])
     keep_cl, keep_cr = labels == curb_left, labels == curb_right
+    keep_high = labels == elevated_id
     labels = relabel(labels)
     fixed = {}
-    for mask, cls in ((keep_road, "road"), (keep_cl, "curb"), (keep_cr, "curb")):
+    for mask, cls in ((keep_road, "road"), (keep_cl, "curb"), (keep_cr, "curb"), (keep_high, "other")):
         ids = np.unique(labels[mask])
         for rid in ids[ids >= 0]:
             fixed[int(rid)] = cls

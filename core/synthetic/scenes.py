@@ -66,6 +66,7 @@ class _Street:
         self.camber = 0.02
         self.cross = 0.02
         self.side = {}
+        self.parking_right = False
 
     # -- ids and bookkeeping ------------------------------------------------------
     def new_id(self):
@@ -528,7 +529,8 @@ class _Street:
 
     # -- the path of the vehicle ----------------------------------------------------------
     def path(self):
-        y = -self.Wr / 4  # the right-hand lane
+        # the right-hand lane; beside a parking lane on the right, the lane next to it
+        y = -self.Wr / 2 + 3.0 if self.parking_right else -self.Wr / 4
         x = np.linspace(0.0, self.L, 50)
         return np.column_stack([x, np.full_like(x, y), self.z_road(x, y) + 2.3])
 
@@ -659,6 +661,7 @@ def build_layout(kind="street", rng=None, length_m=100.0):
             if xp is not None:
                 st.add_pedestrian(s, xp, float(rng.uniform(0.8, W - 0.6)))
     car_sides = (1, -1) if kind == "lowcurb" else (1,)
+    st.parking_right = -1 in car_sides
     for s in car_sides:
         x = float(rng.uniform(2.0, 6.0))
         while x < st.L - 5.0:
