@@ -6,7 +6,7 @@ riser-or-curb or high vertical element (by stretch-averaged height); else other.
 import numpy as np
 from scipy import ndimage
 
-from .refine import _group_ranges, _horizontal_axis
+from .refine import in_plane_columns
 
 __all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
 
@@ -37,11 +37,7 @@ def stretch_heights(xyz, labels, normals_r, regions, stretch_m=0.5, min_points=3
     if len(sel) == 0:
         return height
     lab = labels[sel]
-    u = np.einsum("ij,ij->i", xyz[sel, :2], _horizontal_axis(normals_r[lab])[:, :2])
-    col = np.floor(u / stretch_m).astype(np.int64)
-    key = lab.astype(np.int64) * (1 << 32) + (col - col.min())
-    uniq, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
-    _, zmin, zmax = _group_ranges(key, xyz[sel, 2])
+    uniq, _, cnt, zmin, zmax = in_plane_columns(xyz, sel, lab, normals_r, stretch_m)
     reg = (uniq >> 32).astype(np.int64)
     ok = cnt >= min_points
     sums = np.bincount(reg[ok], (zmax - zmin)[ok], minlength=r)
@@ -49,13 +45,12 @@ def stretch_heights(xyz, labels, normals_r, regions, stretch_m=0.5, min_points=3
     with np.errstate(invalid="ignore", divide="ignore"):
         h = sums / n
     # a region with no well-sampled stretch: its overall z range
-    whole = np.full(r, np.nan)
+    present = np.unique(lab)
     zr_min = np.full(r, np.inf)
     zr_max = np.full(r, -np.inf)
     np.minimum.at(zr_min, lab, xyz[sel, 2])
     np.maximum.at(zr_max, lab, xyz[sel, 2])
-    whole[np.unique(lab)] = (zr_max - zr_min)[np.unique(lab)]
-    height[np.unique(lab)] = np.where(n[np.unique(lab)] > 0, h[np.unique(lab)], whole[np.unique(lab)])
+    height[present] = np.where(n[present] > 0, h[present], (zr_max - zr_min)[present])
     return height
 
 

@@ -5,7 +5,7 @@ from scipy.spatial import cKDTree
 from .normals import pca_normals
 from .segmentation import connected_components_within, relabel
 
-__all__ = ["coplanar_refinement", "regions_under_trajectory", "road_sidewalk_refinement"]
+__all__ = ["in_plane_columns", "coplanar_refinement", "regions_under_trajectory", "road_sidewalk_refinement"]
 
 
 def _horizontal_axis(normal):
@@ -15,14 +15,28 @@ def _horizontal_axis(normal):
     return u / np.where(norm > 0, norm, 1.0)
 
 
-def _group_ranges(keys, z):
-    """Per unique key: min and max of z. Returns (inverse, zmin, zmax)."""
-    uniq, inverse = np.unique(keys, return_inverse=True)
+def in_plane_columns(xyz, points, labels_of_points, normals_r, width_m):
+    """Cut near-vertical regions into columns of *width_m* along their own plane.
+
+    Parameters
+    ----------
+    points : ndarray (M,) indices into *xyz*; labels_of_points : (M,) their regions
+    normals_r : ndarray (R, 3), region normals
+
+    Returns
+    -------
+    keys : (C,) unique column keys (region in the high 32 bits), inverse : (M,) column of
+    each point, count : (C,), zmin, zmax : (C,) z range of each column
+    """
+    u = np.einsum("ij,ij->i", xyz[points, :2], _horizontal_axis(normals_r[labels_of_points])[:, :2])
+    col = np.floor(u / width_m).astype(np.int64)
+    keys = labels_of_points.astype(np.int64) * (1 << 32) + (col - col.min())
+    uniq, inverse, count = np.unique(keys, return_inverse=True, return_counts=True)
     zmin = np.full(len(uniq), np.inf)
     zmax = np.full(len(uniq), -np.inf)
-    np.minimum.at(zmin, inverse, z)
-    np.maximum.at(zmax, inverse, z)
-    return inverse, zmin, zmax
+    np.minimum.at(zmin, inverse, xyz[points, 2])
+    np.maximum.at(zmax, inverse, xyz[points, 2])
+    return uniq, inverse, count, zmin, zmax
 
 
 def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_step_m=0.25,
@@ -43,11 +57,7 @@ def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_st
     cand = np.flatnonzero(tall[np.maximum(labels, 0)] & (labels >= 0))
     if len(cand) == 0:
         return labels
-    lab = labels[cand]
-    u = np.einsum("ij,ij->i", xyz[cand, :2], _horizontal_axis(normals_r[lab])[:, :2])
-    col = np.floor(u / pixel_m).astype(np.int64)
-    keys = lab.astype(np.int64) * (1 << 32) + (col - col.min())
-    inverse, zmin, zmax = _group_ranges(keys, xyz[cand, 2])
+    _, inverse, _, zmin, zmax = in_plane_columns(xyz, cand, labels[cand], normals_r, pixel_m)
     low = (zmax - zmin)[inverse] < height_step_m
     if not low.any():
         return labels
