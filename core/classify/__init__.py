@@ -198,8 +198,14 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         messages.append("no trajectory: assumed the vehicle drove along the main axis of that road part "
                         "(a straight line); curved streets need a trajectory")
     fixed = {int(r): "road" for r in road_regions}
+    # the trajectory's frame (station, offset, direction) of every point, for curbs and ramps
+    frame = None
+    if params.curb_profiles or params.detect_ramps:
+        from . import curbs
+
+        frame = curbs.trajectory_frame(xyz[:, :2], traj_xy, return_tangent=True)
     if params.curb_profiles:
-        labels, fixed, curb_msg = _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy,
+        labels, fixed, curb_msg = _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame[:2],
                                                            params, nb, split_radius)
         messages.append(curb_msg)
 
@@ -223,11 +229,10 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
     cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
     cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
-    if params.detect_ramps and traj_xy is not None:
-        from . import curbs, ramps
+    if params.detect_ramps:
+        from . import ramps
 
-        s_pts, _ = curbs.trajectory_frame(xyz[:, :2], traj_xy)
-        tangent = _trajectory_tangent(xyz[:, :2], traj_xy)
+        s_pts, _, tangent = frame
         on_ramp = ramps.detect_ramps(xyz, cls, normals, s_pts, tangent, nb.index, nb.distance, C.ROAD, C.SIDEWALK,
                                      params.ramp_min_slope, params.ramp_max_slope, params.ramp_min_rise_m)
         cls[on_ramp] = C.RAMP
@@ -236,17 +241,6 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     st.finish()
     return ClassificationResult(classification=cls, region=labels.astype(np.int32), region_class=final,
                                 messages=messages, seconds=st.seconds, region_prelim=prelim)
-
-
-def _trajectory_tangent(xy, traj_xy, step_m=0.25):
-    """Unit direction of the trajectory nearest to each point, (N, 2)."""
-    from scipy.spatial import cKDTree
-
-    from .curbs import _densify
-
-    _, samples, tangent = _densify(np.asarray(traj_xy, dtype=np.float64), step_m)
-    _, i = cKDTree(samples).query(xy, workers=-1)
-    return tangent[i]
 
 
 def _pseudo_trajectory(road_xy):
@@ -258,8 +252,10 @@ def _pseudo_trajectory(road_xy):
     return np.array([centre + u.min() * axis, centre + u.max() * axis])
 
 
-def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, params, nb, split_radius):
+def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame, params, nb, split_radius):
     """Cut the ground at the curb lines: inside is road, outside sidewalk; curb faces apart.
+
+    *frame*: (s, t) of every point in the trajectory's frame.
 
     Returns new labels, the fixed classes of regions ({region: 'road' | 'curb'}) and a
     message for the log.
@@ -267,7 +263,7 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, par
     from . import curbs
     from .segmentation import connected_components_within, relabel
 
-    s, t = curbs.trajectory_frame(xyz[:, :2], traj_xy)
+    s, t = frame
     g = np.flatnonzero(ground_pts)
     lines = curbs.find_curb_lines(s[g], t[g], xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
     left = lines.at(1, s[g])
@@ -292,7 +288,7 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, traj_xy, par
         labels[g[was_road]] = base + 3 + comp[g[was_road]]
     labels[curb & (t >= 0)] = curb_left
     labels[curb & (t < 0)] = curb_right
-    elevated_id = base + 3 + int(labels.max()) + 1
+    elevated_id = int(labels.max()) + 1
     if level is not None:
         # whatever the refinement left in road parts above road level (a car's roof
         # beside the vehicle that joined the ground) is not road

@@ -16,31 +16,23 @@ import numpy as np
 from scipy.ndimage import median_filter
 from scipy.spatial import cKDTree
 
+from ..geometry import resample_polyline
+
 __all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "road_level"]
 
 
-def _densify(traj_xy, step_m):
-    seg = np.diff(traj_xy, axis=0)
-    seglen = np.linalg.norm(seg, axis=1)
-    keep = seglen > 1e-6
-    traj_xy = np.concatenate([traj_xy[:1], traj_xy[1:][keep]])
-    seg, seglen = seg[keep], seglen[keep]
-    s0 = np.concatenate([[0.0], np.cumsum(seglen)])
-    stations = np.arange(0.0, s0[-1] + 1e-9, step_m)
-    xy = np.column_stack([np.interp(stations, s0, traj_xy[:, k]) for k in range(2)])
-    seg_idx = np.clip(np.searchsorted(s0, stations, side="right") - 1, 0, len(seg) - 1)
-    tangent = seg[seg_idx] / seglen[seg_idx, None]
-    return stations, xy, tangent
+def trajectory_frame(xy, traj_xy, step_m=0.25, return_tangent=False):
+    """Station s (m along) and signed offset t (m, left positive) of points *xy* (N, 2).
 
-
-def trajectory_frame(xy, traj_xy, step_m=0.25):
-    """Station s (m along) and signed offset t (m, left positive) of points *xy* (N, 2)."""
-    stations, samples, tangent = _densify(np.asarray(traj_xy, dtype=np.float64), step_m)
+    With *return_tangent*, also the unit xy direction (N, 2) of the trajectory at each
+    point's nearest station.
+    """
+    stations, samples, tangent = resample_polyline(np.asarray(traj_xy, dtype=np.float64)[:, :2], step_m)
     _, i = cKDTree(samples).query(xy, workers=-1)
     d = xy - samples[i]
     s = stations[i] + np.einsum("ij,ij->i", d, tangent[i])
     t = tangent[i, 0] * d[:, 1] - tangent[i, 1] * d[:, 0]
-    return s, t
+    return (s, t, tangent[i]) if return_tangent else (s, t)
 
 
 @dataclasses.dataclass

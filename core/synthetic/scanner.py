@@ -10,6 +10,8 @@ import dataclasses
 
 import numpy as np
 
+from ..geometry import resample_polyline
+
 __all__ = ["ScannerConfig", "ScanResult", "scan"]
 
 
@@ -72,18 +74,6 @@ class ScanResult:
     trajectory_xyz: np.ndarray
 
 
-def _positions(path_xyz, spacing_m):
-    """Resample a polyline (K, 3) at arc-length steps of *spacing_m*; also the tangents."""
-    seg = np.diff(path_xyz, axis=0)
-    seg_len = np.linalg.norm(seg[:, :2], axis=1)
-    s = np.concatenate([[0.0], np.cumsum(seg_len)])
-    stations = np.arange(0.0, s[-1] + 1e-9, spacing_m)
-    pos = np.column_stack([np.interp(stations, s, path_xyz[:, k]) for k in range(3)])
-    seg_idx = np.clip(np.searchsorted(s, stations, side="right") - 1, 0, len(seg) - 1)
-    tangent = seg[seg_idx, :2] / seg_len[seg_idx, None]
-    return stations, pos, tangent
-
-
 def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
          batch_rays=2_000_000, progress=None):
     """Scan a mesh from a vehicle driving along *path_xyz*.
@@ -117,7 +107,7 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
                         o3d.core.Tensor(triangles.astype(np.uint32)))
 
     spacing = config.speed_mps / config.line_rate_hz
-    stations, pos, tangent = _positions(np.asarray(path_xyz, dtype=np.float64), spacing)
+    stations, pos, tangent = resample_polyline(path_xyz, spacing)
     times = start_time_s + stations / config.speed_mps
     # Pulse angle theta measured in the scanning plane from straight down (0) through
     # the right side (+90) and up (180); one full turn per profile.
