@@ -17,6 +17,7 @@ from scipy.ndimage import median_filter
 from scipy.spatial import cKDTree
 
 from ..geometry import resample_polyline
+from .segmentation import group_median
 
 __all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "road_level"]
 
@@ -62,15 +63,7 @@ class CurbLines:
 
 def _profile_medians(sbin, tbin, z, n_s, n_t):
     """Median z per (s, t) cell as an (n_s, n_t) array (NaN where empty)."""
-    key = sbin * n_t + tbin
-    order = np.argsort(key, kind="stable")
-    k, zz = key[order], z[order]
-    uniq, start, count = np.unique(k, return_index=True, return_counts=True)
-    # median by sorting z within each cell: lexsort on (z, key)
-    o2 = np.lexsort((zz, k))
-    zs = zz[o2]
-    mid = start + (count - 1) // 2
-    med = 0.5 * (zs[mid] + zs[start + count // 2])
+    uniq, med = group_median(sbin * n_t + tbin, z, upper=False)
     out = np.full(n_s * n_t, np.nan)
     out[uniq] = med
     return out.reshape(n_s, n_t)
@@ -164,12 +157,8 @@ def road_level(s, t, z, ds=1.0, under_m=1.0):
     if not under.any():
         return None
     s0 = float(np.floor(s.min()))
-    b = np.floor((s[under] - s0) / ds).astype(np.int64)
-    order = np.lexsort((z[under], b))
-    bs, zs = b[order], z[under][order]
-    uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
+    uniq, med = group_median(np.floor((s[under] - s0) / ds).astype(np.int64), z[under])
     centres = s0 + (uniq + 0.5) * ds
-    med = zs[start + count // 2]
     return lambda q: np.interp(q, centres, med)
 
 

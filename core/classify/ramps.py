@@ -10,7 +10,7 @@ A curb ramp (the sidewalk's dip to a lowered curb) touches the road and stays si
 """
 import numpy as np
 
-from .segmentation import connected_components_within
+from .segmentation import connected_components_within, group_median
 
 __all__ = ["street_grade", "detect_ramps"]
 
@@ -21,12 +21,7 @@ def street_grade(s_road, z_road, ds=2.0, smooth=5):
     Returns a function s -> grade (fraction).
     """
     s0 = np.floor(s_road.min())
-    b = np.floor((s_road - s0) / ds).astype(np.int64)
-    nb = b.max() + 1
-    order = np.lexsort((z_road, b))
-    bs, zs = b[order], z_road[order]
-    uniq, start, count = np.unique(bs, return_index=True, return_counts=True)
-    med = zs[start + count // 2]
+    uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
     centres = s0 + (uniq + 0.5) * ds
     if len(uniq) < 3:
         return lambda s: np.zeros(np.shape(s))

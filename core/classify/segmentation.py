@@ -7,8 +7,23 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse import csgraph
 
-__all__ = ["planar_segmentation", "split_regions", "region_adjacency", "region_planes",
+__all__ = ["group_median", "planar_segmentation", "split_regions", "region_adjacency", "region_planes",
            "contact_offsets", "merge_regions", "relabel", "connected_components_within"]
+
+
+def group_median(keys, values, upper=True):
+    """Median of *values* per unique key, by one sort; O(N log N).
+
+    Returns ``(unique_keys, medians)``. With *upper*, the upper middle value of even
+    groups (a value that occurs); else the mean of the two middle values.
+    """
+    order = np.lexsort((values, keys))
+    k, v = keys[order], values[order]
+    uniq, start, count = np.unique(k, return_index=True, return_counts=True)
+    hi = v[start + count // 2]
+    if upper:
+        return uniq, hi
+    return uniq, 0.5 * (v[start + (count - 1) // 2] + hi)
 
 
 def relabel(labels, min_points=1):
@@ -202,11 +217,7 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
     off = np.abs(np.einsum("ij,ij->i", xyz[cols] - centroid[a], normal[a]))
     lo, hi = np.minimum(a, b), np.maximum(a, b)
     m = int(labels.max()) + 1
-    key = lo.astype(np.int64) * m + hi
-    order = np.lexsort((off, key))
-    key, off = key[order], off[order]
-    uniq, start, count = np.unique(key, return_index=True, return_counts=True)
-    med = off[start + count // 2]
+    uniq, med = group_median(lo.astype(np.int64) * m + hi, off)
     return np.column_stack([uniq // m, uniq % m]).astype(np.int32), med
 
 
