@@ -7,13 +7,17 @@ DEMO_DIR ?= demo_output
 setup:
 	@bash scripts/setup.sh
 
-# sample scene -> classified cloud -> accessibility layers (GeoPackage) and OSM GeoJSON
+# the full audit of the built-in sample scene, through QGIS's own qgis_process:
+# sample scene -> classified cloud -> accessibility layers -> barrier maps -> report.html/pdf
 demo: setup
-	$(PY) -m urban_ground sample --type street --seed 1 --output-dir $(DEMO_DIR)
-	$(PY) -m urban_ground classify $(DEMO_DIR)/scene.laz --trajectory $(DEMO_DIR)/trajectory.csv \
-		--output $(DEMO_DIR)/classified.laz
-	$(PY) -m urban_ground extract $(DEMO_DIR)/classified.laz --output $(DEMO_DIR)/accessibility.gpkg \
-		--osm $(DEMO_DIR)/accessibility_osm.geojson
+	$(PY) -m urban_ground sample --type street --seed 1 --output-dir $(DEMO_DIR)/scan
+	scripts/qgis_process run urbanground:audit --INPUT=$(DEMO_DIR)/scan/scene.laz \
+		--TRAJECTORY=$(DEMO_DIR)/scan/trajectory.csv --STANDARD=iso21542 --OUTPUT_DIR=$(DEMO_DIR)
+	@echo
+	@echo "Demo audit written to $(abspath $(DEMO_DIR)):"
+	@for f in report.html report.pdf map.png accessibility.gpkg classified.laz accessibility_osm.geojson; do \
+		echo "  $(abspath $(DEMO_DIR))/$$f"; done
+	@echo "Open report.html in a browser, or accessibility.gpkg in QGIS."
 
 test: setup
 	QT_QPA_PLATFORM=offscreen .venv/bin/pytest

@@ -135,6 +135,76 @@ def _cmd_extract(args):
     return 0
 
 
+def _cmd_audit(args):
+    from .core.audit import audit_inputs, run_audit
+    from .core.classify import load_params
+
+    inputs = audit_inputs(args.input, args.input_dir)
+    params = load_params(args.config)
+    stage_progress = _Progress("auditing")
+    result = run_audit(inputs, args.output_dir, trajectory=args.trajectory, standard=args.standard,
+                       params=params, reference=args.reference, progress=stage_progress,
+                       overwrite=args.overwrite)
+    for msg in result.messages:
+        print(f"note: {msg}", file=sys.stderr)
+    s = result.summary
+    print(f"Audit of {s['scan']} ({s['points']} points, {s['tiles']} tile(s), {s['standard_name']}):")
+    print(f"  curb {1000 * s['curb_km']:.0f} m (raised {1000 * s['curb_km_by_kerb']['raised']:.0f} m), "
+          f"sidewalk {s['sidewalk_area_m2']:.0f} m2, {s['stairs']} staircases, {s['ramps']} ramps, "
+          f"{s['curb_ramps']} curb ramps, {s['barriers']} barriers")
+    for key, path in result.paths.items():
+        print(f"  {key:10s} {path}")
+    return 0
+
+
+def _point(text, what):
+    from .core.errors import InputError
+
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError:
+        raise InputError(f"{what} must be 'X,Y' in the layers' CRS (metres), got {text!r}.") from None
+    return x, y
+
+
+def _cmd_route(args):
+    from .core.features.standards import load_standard
+    from .core.io import check_output_path
+    from .core.io.vector import read_gpkg, write_gpkg
+    from .core.network import ROUTE_LAYERS, Profile, accessible_route
+
+    check_output_path(args.output, inputs=[args.layers], overwrite=True)
+    start, end = _point(args.start, "--from"), _point(args.end, "--to")
+    if args.profile == "wheelchair":
+        profile = Profile.wheelchair(load_standard(args.standard))
+    elif args.profile == "walking":
+        profile = Profile.walking()
+    else:
+        profile = Profile(name="custom", max_kerb_m=args.max_kerb_m, min_width_m=args.min_width_m,
+                          max_slope_pct=args.max_slope_pct, steps_allowed=args.steps_allowed,
+                          unmeasured_kerb_passable=False)
+    layers, crs_wkt = read_gpkg(args.layers)
+    out = accessible_route(layers, start, end, profile, cell_m=args.cell_m)
+    write_gpkg(args.output, {k: [(r["geometry"], r) for r in out[k]] for k in ROUTE_LAYERS}, ROUTE_LAYERS, crs_wkt)
+    res = out["result"]
+    if res["found"]:
+        print(f"Route for {profile.name}: {res['length_m']:.1f} m")
+    else:
+        print(res["message"] or "no route")
+    print(f"{len(out['unreachable'])} places unreachable from the street -> {os.path.abspath(args.output)}")
+    return 0 if res["found"] else 1
+
+
+def _cmd_tile(args):
+    from .core.tiles import cut_tiles
+
+    paths = cut_tiles(args.input, args.output_dir, n_tiles=args.tiles, overlap_m=args.overlap_m)
+    print(f"{len(paths)} tiles ({args.overlap_m:g} m overlap) -> {os.path.abspath(args.output_dir)}")
+    for path in paths:
+        print(f"  {path}")
+    return 0
+
+
 def build_parser():
     from .core.synthetic.scenes import SCENE_KINDS
 
@@ -191,6 +261,52 @@ def build_parser():
                    help="standard profile: iso21542 (default), ada2010, es-tma851, or a path to your own JSON")
     p.add_argument("--osm", help="also write an OSM/OpenSidewalks-tagged GeoJSON (EPSG:4326) here")
     p.set_defaults(func=_cmd_extract)
+
+    p = sub.add_parser("audit", help="the whole audit: classify, extract the layers, map the barriers, write "
+                                     "the report (one scan or a folder of tiles)",
+                       description="Classify a scan (or every LAS/LAZ tile of a folder, merged across tile "
+                                   "borders), extract the accessibility layers, map the barriers and write "
+                                   "report.html and summary.json into the output folder. Outputs appear "
+                                   "only when every stage succeeded.")
+    p.add_argument("input", nargs="?", help="LAS or LAZ scan (or use --input-dir)")
+    p.add_argument("--input-dir", help="folder of LAS/LAZ tiles of one survey (they may overlap or touch)")
+    p.add_argument("--trajectory", help="scanner trajectory CSV (time,x,y,z); without one the road is found "
+                                        "from the scan alone")
+    p.add_argument("--output-dir", required=True, help="folder for the outputs (created if missing)")
+    p.add_argument("--standard", default="iso21542",
+                   help="standard profile: iso21542 (default), ada2010, es-tma851, or a path to your own JSON")
+    p.add_argument("--config", help="JSON or TOML file of classifier parameters (see classify --help-params)")
+    p.add_argument("--reference", help="reference cloud with the same points: its classes are scored in the report")
+    p.add_argument("--overwrite", action="store_true", help="replace outputs already in the output folder")
+    p.set_defaults(func=_cmd_audit)
+
+    p = sub.add_parser("route", help="the route a user profile can take between two points, or what blocks it",
+                       description="Shortest route on the accessibility layers (sidewalks, ramps, stairs, "
+                                   "road crossings) that a user profile can take; without one, the shortest "
+                                   "route ignoring the profile and the barriers on it. Also the places the "
+                                   "profile cannot reach from the street. Exit code 1 when there is no route.")
+    p.add_argument("layers", help="GeoPackage of 'extract' or 'audit'")
+    p.add_argument("--from", dest="start", required=True, help="start point X,Y in the layers' CRS")
+    p.add_argument("--to", dest="end", required=True, help="end point X,Y in the layers' CRS")
+    p.add_argument("--profile", default="wheelchair", choices=["wheelchair", "walking", "custom"],
+                   help="wheelchair: the standard's limits, no steps (default); walking: none; custom: the values below")
+    p.add_argument("--standard", default="iso21542", help="standard profile for the wheelchair limits")
+    p.add_argument("--max-kerb-m", type=float, default=0.03, help="custom: highest kerb crossed (m, default 0.03)")
+    p.add_argument("--min-width-m", type=float, default=0.8, help="custom: clear width needed (m, default 0.8)")
+    p.add_argument("--max-slope-pct", type=float, default=8.33, help="custom: steepest slope (%%, default 8.33)")
+    p.add_argument("--steps-allowed", action="store_true", help="custom: steps are passable")
+    p.add_argument("--cell-m", type=float, default=0.5, help="network cell size (m, default 0.5)")
+    p.add_argument("--output", required=True, help="GeoPackage for the layers route, blocking, unreachable")
+    p.set_defaults(func=_cmd_route)
+
+    p = sub.add_parser("tile", help="cut a cloud into overlapping strips (to try the tiled audit)",
+                       description="Cut a LAS/LAZ into N strips across its longer side, each reaching "
+                                   "--overlap-m into its neighbours; every dimension and the CRS are kept.")
+    p.add_argument("input", help="LAS or LAZ file")
+    p.add_argument("--output-dir", required=True, help="folder for tile_01.laz ... (created if missing)")
+    p.add_argument("--tiles", type=int, default=4, help="number of strips (default 4)")
+    p.add_argument("--overlap-m", type=float, default=2.0, help="overlap with each neighbour, metres (default 2)")
+    p.set_defaults(func=_cmd_tile)
 
     p = sub.add_parser("info", help="describe a LAS/LAZ file (points, format, dimensions, CRS, extent)")
     p.add_argument("input", help="LAS or LAZ file")

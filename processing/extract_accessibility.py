@@ -1,19 +1,17 @@
 """urbanground:extractaccessibility: the accessibility layers of a classified cloud."""
 import os
 
-from qgis.core import (QgsCoordinateReferenceSystem, QgsFeature, QgsFeatureSink, QgsField, QgsFields,
-                       QgsGeometry, QgsProcessing, QgsProcessingException, QgsProcessingLayerPostProcessorInterface,
-                       QgsProcessingParameterEnum, QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
-                       QgsProcessingParameterFileDestination,
-                       QgsWkbTypes)
-from qgis.PyQt.QtCore import QVariant
+from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessing, QgsProcessingException,
+                       QgsProcessingLayerPostProcessorInterface, QgsProcessingParameterEnum,
+                       QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
+                       QgsProcessingParameterFileDestination, QgsWkbTypes)
 
 from .base import UrbanGroundAlgorithm, core_call, progress_callback
+from .sinks import add_records, qgis_fields
 
 __all__ = ["ExtractAccessibilityAlgorithm", "STYLE_DIR", "layer_fields_qgis", "write_layer"]
 
 STYLE_DIR = os.path.join(os.path.dirname(__file__), "styles")
-_QTYPE = {"int": QVariant.Int, "float": QVariant.Double, "str": QVariant.String}
 _WKB = {"LineString": QgsWkbTypes.Type.LineString, "Polygon": QgsWkbTypes.Type.MultiPolygon,
         "Point": QgsWkbTypes.Type.Point}
 _SINK_TYPE = {"LineString": QgsProcessing.SourceType.TypeVectorLine,
@@ -25,28 +23,14 @@ def layer_fields_qgis(layer):
     """QgsFields of a schema layer."""
     from ..core.features.schema import LAYERS
 
-    fields = QgsFields()
-    for name, typ, _ in LAYERS[layer][1]:
-        fields.append(QgsField(name, _QTYPE[typ]))
-    return fields
+    return qgis_fields(LAYERS[layer][1])
 
 
 def write_layer(sink, layer, records, fields):
     """Add the records (shapely geometry + attributes) of *layer* to a feature sink."""
-    import shapely
-
     from ..core.features.schema import LAYERS
-    from ..core.io.vector import stored_geometry
 
-    gtype = LAYERS[layer][0]
-    for rec in records:
-        geom = stored_geometry(rec["geometry"], gtype)
-        f = QgsFeature(fields)
-        g = QgsGeometry()
-        g.fromWkb(shapely.to_wkb(geom, output_dimension=2))
-        f.setGeometry(g)
-        f.setAttributes([rec.get(name) for name, _, _ in LAYERS[layer][1]])
-        sink.addFeature(f, QgsFeatureSink.Flag.FastInsert)
+    add_records(sink, records, LAYERS[layer][1], LAYERS[layer][0], fields)
 
 
 class _Styler(QgsProcessingLayerPostProcessorInterface):

@@ -30,6 +30,8 @@ class UrbanGroundProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802
         # Algorithm modules import only qgis at module level, so the provider loads even
         # when open3d or laspy is missing; canExecute() then tells the user what to install.
+        from .accessible_route import AccessibleRouteAlgorithm
+        from .audit import AuditAlgorithm
         from .classify import ClassifyAlgorithm
         from .cloud_info import CloudInfoAlgorithm
         from .evaluate import EvaluateAlgorithm
@@ -38,5 +40,6 @@ class UrbanGroundProvider(QgsProcessingProvider):
         from .sample_scene import SampleSceneAlgorithm
 
         for alg in (SampleSceneAlgorithm(), CloudInfoAlgorithm(), ClassifyAlgorithm(), EvaluateAlgorithm(),
-                    ExtractAccessibilityAlgorithm(), ExportOsmAlgorithm()):
+                    ExtractAccessibilityAlgorithm(), ExportOsmAlgorithm(), AuditAlgorithm(),
+                    AccessibleRouteAlgorithm()):
             self.addAlgorithm(alg)

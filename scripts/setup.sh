@@ -12,7 +12,9 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.venv"
-APT_PACKAGES=(python3-qgis qgis xvfb xauth python3-venv python3-pyproj proj-data python3-matplotlib libusb-1.0-0 libgomp1)
+# libgeos-dev, python3-dev and gcc build shapely against the GEOS that QGIS loads (below)
+APT_PACKAGES=(python3-qgis qgis xvfb xauth python3-venv python3-pyproj proj-data python3-matplotlib libusb-1.0-0 libgomp1
+              libgeos-dev python3-dev gcc)
 
 say() { printf 'setup: %s\n' "$*"; }
 
@@ -46,7 +48,7 @@ stamp="$VENV/.requirements.sha256"
 want="$(sha256sum "$ROOT/requirements.txt" | cut -d' ' -f1)"
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     say "installing requirements.txt into the venv"
-    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$ROOT/requirements.txt"
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-binary shapely -r "$ROOT/requirements.txt"
     echo "$want" > "$stamp"
 else
     say "requirements up to date"
@@ -58,6 +60,16 @@ site="$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["pu
 if [ -d "$site/pyproj" ]; then
     say "removing the PyPI pyproj wheel (it clashes with QGIS's PROJ)"
     "$VENV/bin/python" -m pip uninstall -y -q pyproj
+fi
+# shapely built from source against Debian's GEOS (the one QGIS links): the PyPI wheel
+# bundles a newer GEOS whose symbols desktop QGIS's own GEOS shadows, and shapely then
+# fails inside QGIS ("WKT output dimension must be 2 or 3").
+geos="$(geos-config --version)"
+if [ "$(cd / && "$VENV/bin/python" -P -c 'import shapely; print(".".join(map(str, shapely.geos_version)))' 2>/dev/null)" != "$geos" ]; then
+    say "building shapely against the system GEOS $geos"
+    shapely_pin="$(grep -E '^shapely==' "$ROOT/requirements.txt" | cut -d' ' -f1)"
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check --force-reinstall --no-deps \
+        --no-binary shapely "$shapely_pin"
 fi
 mkdir -p "$VENV/share"
 ln -sfn /usr/share/proj "$VENV/share/proj"

@@ -402,7 +402,9 @@ def classify_file(input_path, output_path, trajectory=None, params=None, progres
         if not inside.any():
             raise InputError("The trajectory lies outside the cloud (more than 50 m from its extent): it is "
                              "probably in another CRS or belongs to another scan.")
-        traj_local = local[inside]
+        # the whole trajectory, not the part near this cloud: stations along it (and the
+        # 1 m bins of the curb profiles) are then the same in every tile of a survey
+        traj_local = local
     else:
         traj_local = None
     result = classify_points(cloud.xyz, traj_local, params, progress)

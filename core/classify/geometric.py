@@ -78,7 +78,8 @@ def narrow_regions(xyz, labels, regions, passage_width_m=1.2, pixel_m=0.1, spaci
         px = pixel_m
         if spacing_m is not None:
             px = max(pixel_m, float(np.median(spacing_m[chunk])))
-        ij = np.floor((xyz[chunk, :2] - xyz[chunk, :2].min(axis=0)) / px).astype(np.int64)
+        corner = np.floor(xyz[chunk, :2].min(axis=0) / px) * px  # whole pixels: the same in every tile
+        ij = np.floor((xyz[chunk, :2] - corner) / px).astype(np.int64)
         radius = max(1, int(round(passage_width_m / 2 / px)))
         shape = ij.max(axis=0) + 1 + 2 * (radius + 2)
         if shape[0] * shape[1] > 4e7:  # huge region: certainly not narrow

@@ -157,7 +157,9 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     if len(idx) < 10:
         return empty
     p = xyz[idx]
-    origin = p[:, :2].min(axis=0)
+    # the grid is anchored at whole cells of the frame, not at this cloud's corner, so the
+    # cells are the same in any tile of the survey (the local origin is in whole metres)
+    origin = np.floor(p[:, :2].min(axis=0) / cell_m) * cell_m
     ij = np.floor((p[:, :2] - origin) / cell_m).astype(np.int64)
     shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
     grid, occupied = _low_surface(ij, p[:, 2], shape, percentile, cell_max_spread_m)

@@ -10,7 +10,7 @@ from scipy import ndimage
 
 from ..geometry import group_median
 
-__all__ = ["Grid", "polygonize", "fill_gaps", "parts"]
+__all__ = ["Grid", "polygonize", "fill_gaps", "parts", "rasterize"]
 
 
 class Grid:
@@ -29,7 +29,8 @@ class Grid:
             raise ValueError("cell_m must be positive")
         xy = np.asarray(xy, dtype=np.float64)
         self.cell = float(cell_m)
-        self.origin = xy.min(axis=0) - pad * cell_m
+        # whole cells of the frame: the same grid whatever the cloud's extent
+        self.origin = (np.floor(xy.min(axis=0) / cell_m) - pad) * cell_m
         top = xy.max(axis=0) + pad * cell_m
         self.shape = tuple(int(v) + 1 for v in np.floor((top - self.origin) / cell_m))
 
@@ -119,3 +120,41 @@ def parts(labels, n, cell_m, min_area_m2):
         area = float(part.sum()) * cell_m ** 2
         if area >= min_area_m2:
             yield part, area
+
+
+def rasterize(geometries, grid, all_touched=False):
+    """Index of the geometry covering each cell of *grid*: (nx, ny) int32, -1 where none.
+
+    Later geometries are burnt over earlier ones, so give them lowest priority first.
+    A cell is covered when its centre lies inside (or, with *all_touched*, when the
+    geometry touches it). Done by GDAL's rasteriser: shapely's vectorised point-in-polygon
+    (``contains_xy``) needs a GEOS newer than the one QGIS 3.22 loads, and crashes there.
+    """
+    from osgeo import gdal, ogr
+
+    gdal.UseExceptions()
+    nx_, ny_ = grid.shape
+    ds = gdal.GetDriverByName("MEM").Create("", nx_, ny_, 1, gdal.GDT_Int32)
+    top = grid.origin[1] + ny_ * grid.cell
+    ds.SetGeoTransform((grid.origin[0], grid.cell, 0.0, top, 0.0, -grid.cell))
+    band = ds.GetRasterBand(1)
+    band.Fill(-1)
+    vds = ogr.GetDriverByName("Memory").CreateDataSource("")
+    lyr = vds.CreateLayer("g")
+    lyr.CreateField(ogr.FieldDefn("v", ogr.OFTInteger))
+    for k, geom in enumerate(geometries):
+        if geom is None or geom.is_empty:
+            continue
+        f = ogr.Feature(lyr.GetLayerDefn())
+        f.SetField("v", k)
+        f.SetGeometry(ogr.CreateGeometryFromWkb(shapely.to_wkb(geom, output_dimension=2)))
+        lyr.CreateFeature(f)
+    options = ["ATTRIBUTE=v"] + (["ALL_TOUCHED=TRUE"] if all_touched else [])
+    gdal.PushErrorHandler("CPLQuietErrorHandler")  # "no spatial reference": both are in the grid's frame
+    try:
+        gdal.RasterizeLayer(ds, [1], lyr, options=options)
+    finally:
+        gdal.PopErrorHandler()
+    data = band.ReadAsArray()  # rows from the top (largest y), columns along x
+    ds = vds = None
+    return np.ascontiguousarray(data[::-1].T).astype(np.int32)

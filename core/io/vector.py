@@ -6,7 +6,7 @@ import os
 from ..errors import DependencyError, OutputError
 from .atomic import atomic_output
 
-__all__ = ["write_gpkg", "write_geojson", "stored_geometry"]
+__all__ = ["write_gpkg", "write_geojson", "stored_geometry", "read_gpkg"]
 
 _OGR_TYPES = {"int": "OFTInteger", "float": "OFTReal", "str": "OFTString"}
 _GEOM = {"LineString": "wkbLineString", "Polygon": "wkbMultiPolygon", "Point": "wkbPoint"}
@@ -92,3 +92,53 @@ def write_geojson(path, features, overwrite=True):
     with atomic_output(path) as tmp:
         with open(tmp, "w", encoding="utf-8") as fh:
             json.dump(doc, fh, ensure_ascii=False)
+
+
+def read_gpkg(path, layer_names=None):
+    """Read GeoPackage layers back as records (dict of fields, ``fid`` and shapely
+    ``geometry``), in fid order.
+
+    Parameters
+    ----------
+    path : str
+    layer_names : iterable of str, optional
+        Layers to read; missing ones come back empty. Default: every layer.
+
+    Returns
+    -------
+    dict layer -> list of records, and the layers' CRS as WKT (or None)
+    """
+    import shapely
+
+    from ..errors import InputError
+
+    ogr, _ = _ogr()
+    if not os.path.isfile(path):
+        raise InputError(f"GeoPackage '{path}' does not exist; give the output of extract or audit.")
+    try:
+        ds = ogr.Open(os.fspath(path))
+    except RuntimeError as exc:
+        raise InputError(f"'{path}' is not a GeoPackage GDAL can read ({exc}).") from None
+    if ds is None:
+        raise InputError(f"'{path}' is not a GeoPackage GDAL can read.")
+    names = list(layer_names) if layer_names is not None else [ds.GetLayer(i).GetName()
+                                                                for i in range(ds.GetLayerCount())]
+    out, crs_wkt = {}, None
+    for name in names:
+        lyr = ds.GetLayerByName(name)
+        out[name] = []
+        if lyr is None:
+            continue
+        srs = lyr.GetSpatialRef()
+        if srs is not None and crs_wkt is None:
+            crs_wkt = srs.ExportToWkt()
+        defn = lyr.GetLayerDefn()
+        fields = [defn.GetFieldDefn(i).GetName() for i in range(defn.GetFieldCount())]
+        for f in lyr:
+            rec = {k: f.GetField(k) for k in fields}
+            rec["fid"] = f.GetFID()
+            g = f.GetGeometryRef()
+            rec["geometry"] = shapely.from_wkb(bytes(g.ExportToWkb())) if g is not None else None
+            out[name].append(rec)
+    ds = None  # noqa: F841
+    return out, crs_wkt

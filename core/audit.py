@@ -1,0 +1,266 @@
+"""The audit: scan (or folder of tiles) -> classes -> accessibility layers -> report.
+
+:func:`run_audit` is the one call behind ``python -m urban_ground audit`` and
+``urbanground:audit``. Everything is written into a hidden staging folder inside the
+output folder and moved into place only when every stage has succeeded, so a cancel or an
+error leaves the output folder as it was. QGIS-only steps (maps rendered by QGIS, the PDF
+through a print layout) come in as callables, so this module stays QGIS-free.
+
+Outputs in *output_dir* (:data:`AUDIT_OUTPUTS`)::
+
+    classified.laz            every input point with its class and region
+    accessibility.gpkg        curbs, stairs, steps, sidewalks, ramps, roads, barriers, and
+                              unreachable (places a wheelchair cannot reach from the street)
+    accessibility_osm.geojson the same with OSM tags, EPSG:4326
+    classes.tif               the classes on a 0.2 m grid (a paletted GeoTIFF)
+    map.png                   barriers over the classes and layers
+    report.html               the self-contained report
+    report.pdf                the report's print layout (only with a PDF exporter)
+    summary.json              the headline figures
+"""
+import contextlib
+import dataclasses
+import json
+import logging
+import os
+import shutil
+import tempfile
+
+import numpy as np
+
+from .errors import InputError, OutputError
+
+__all__ = ["AUDIT_STAGES", "AUDIT_OUTPUTS", "AuditResult", "run_audit", "audit_inputs"]
+
+log = logging.getLogger(__name__)
+
+#: stage -> share of the run's time (progress)
+AUDIT_STAGES = {"classify": 0.75, "extract": 0.15, "maps": 0.04, "report": 0.03, "pdf": 0.03}
+AUDIT_OUTPUTS = {"classified": "classified.laz", "gpkg": "accessibility.gpkg",
+                 "osm": "accessibility_osm.geojson", "classes": "classes.tif", "map": "map.png",
+                 "report": "report.html", "pdf": "report.pdf", "summary": "summary.json"}
+_CLASS_CELL_M = 0.2  # the grid of classes.tif: fine enough to show a curb, small enough to draw fast
+
+
+@dataclasses.dataclass
+class AuditResult:
+    """What an audit wrote: ``paths`` (key of :data:`AUDIT_OUTPUTS` -> file), the
+    ``summary`` figures, the ``layers`` (CRS frame), the classifier's ``messages``."""
+
+    output_dir: str
+    paths: dict
+    summary: dict
+    layers: dict
+    messages: list
+
+
+def audit_inputs(input_path=None, input_dir=None):
+    """The scan files of an audit: one file, or every LAS/LAZ of a folder (sorted)."""
+    from .tiles import find_tiles
+
+    if bool(input_path) == bool(input_dir):
+        raise InputError("Give either one input scan or a folder of tiles (not both, not neither).")
+    if input_dir:
+        return find_tiles(input_dir)
+    if not os.path.isfile(input_path):
+        raise InputError(f"Input '{input_path}' does not exist; give a LAS/LAZ file.")
+    return [input_path]
+
+
+def _check_output_dir(output_dir, inputs, overwrite):
+    output_dir = os.path.abspath(os.fspath(output_dir))
+    parent = os.path.dirname(output_dir)
+    if not os.path.isdir(parent):
+        raise OutputError(f"The folder above the output folder, '{parent}', does not exist; create it first.")
+    if os.path.exists(output_dir) and not os.path.isdir(output_dir):
+        raise OutputError(f"Output folder '{output_dir}' is a file; give a folder.")
+    os.makedirs(output_dir, exist_ok=True)
+    if not os.access(output_dir, os.W_OK):
+        raise OutputError(f"Output folder '{output_dir}' is not writable; choose another.")
+    reals = {os.path.realpath(p) for p in inputs}
+    for name in AUDIT_OUTPUTS.values():
+        path = os.path.join(output_dir, name)
+        if os.path.realpath(path) in reals:
+            raise OutputError(f"Input '{path}' would be overwritten by the audit's output of that name; "
+                              f"choose another output folder.")
+        if os.path.exists(path) and not overwrite:
+            raise OutputError(f"Output '{path}' exists; choose an empty folder or allow overwriting "
+                              f"(--overwrite).")
+    return output_dir
+
+
+class _Stages:
+    """Progress over the stages: *progress* gets the run's fraction, *on_stage* each stage's name."""
+
+    def __init__(self, progress, on_stage, skip=(), per_stage=False):
+        self.progress, self.on_stage, self.per_stage = progress, on_stage, per_stage
+        self.shares = {k: v for k, v in AUDIT_STAGES.items() if k not in skip}
+        total = sum(self.shares.values())
+        self.shares = {k: v / total for k, v in self.shares.items()}
+        self.start = 0.0
+        self.share = 0.0
+
+    def begin(self, name):
+        if self.per_stage and self.progress and self.share:
+            self.progress(1.0)  # the stage before is complete
+        self.start += self.share
+        self.share = self.shares[name]
+        if self.on_stage:
+            self.on_stage(name)
+        self(0.0)
+
+    def __call__(self, fraction):
+        if self.progress:
+            fraction = min(1.0, float(fraction))
+            self.progress(fraction if self.per_stage else min(1.0, self.start + self.share * fraction))
+
+    def part(self, lo, hi):
+        """A progress function for a sub-step covering *lo*..*hi* of the current stage."""
+        return lambda f: self(lo + (hi - lo) * float(f))
+
+
+def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=None, reference=None,
+              render_maps=None, export_pdf=None, progress=None, on_stage=None, progress_per_stage=False,
+              overwrite=False):
+    """Classify, extract, map and report one scan or a set of tiles.
+
+    Parameters
+    ----------
+    inputs : list of str
+        One LAS/LAZ scan, or the tiles of one survey (they may overlap or touch).
+    output_dir : str
+        Created if missing (its parent must exist).
+    trajectory : str or Trajectory, optional
+        The scanner trajectory (CSV path); without one the road is found from the scan.
+    standard : str, a profile id or a JSON path
+    params : ClassifierParams, optional
+    reference : str, optional
+        A reference cloud with the same points as the (merged) scan; its
+        ``classification`` is scored and the table goes into the report.
+    render_maps : callable(staging_dir, paths, layers) -> dict caption -> PNG bytes, optional
+        Renders the maps (QGIS does it inside QGIS); default :func:`report.draw_map`.
+    export_pdf : callable(staging_dir, paths, summary, pdf_path), optional
+        Writes the PDF (a QGIS print layout); without it no PDF is written.
+    progress : callable(float), optional; may raise ``Cancelled``
+    on_stage : callable(str), optional; called as each of :data:`AUDIT_STAGES` begins
+    progress_per_stage : bool
+        *progress* gets the fraction of the current stage instead of the whole run's
+        (for QGIS's multi-step feedback).
+    overwrite : bool
+        Whether outputs already in *output_dir* may be replaced.
+
+    Returns
+    -------
+    AuditResult
+    """
+    from . import report as rpt
+    from .classify import classify_file
+    from .features import LAYERS, extract_cloud_file
+    from .io.vector import write_gpkg
+    from .network import ROUTE_LAYERS, Profile, build_network, unreachable
+    from .features.osm import export_osm
+    from .io import read_cloud
+    from .io.raster import class_grid, write_class_geotiff
+
+    inputs = [os.fspath(p) for p in inputs]
+    if not inputs:
+        raise InputError("No input scan given.")
+    output_dir = _check_output_dir(output_dir, inputs + ([reference] if reference else []), overwrite)
+    stages = _Stages(progress, on_stage, skip=() if export_pdf else ("pdf",), per_stage=progress_per_stage)
+    staging = tempfile.mkdtemp(prefix=".urban_ground_audit_", dir=output_dir)
+    paths = {k: os.path.join(staging, v) for k, v in AUDIT_OUTPUTS.items()}
+    if not export_pdf:
+        del paths["pdf"]
+    try:
+        # classify: each tile on its own, then merged (duplicates in overlaps kept once)
+        stages.begin("classify")
+        messages = []
+        if len(inputs) == 1:
+            result = classify_file(inputs[0], paths["classified"], trajectory=trajectory, params=params,
+                                   progress=stages)
+            messages += result.messages
+        else:
+            from .tiles import merge_classified
+
+            tile_dir = os.path.join(staging, "tiles")
+            os.makedirs(tile_dir)
+            tile_out = []
+            for i, path in enumerate(inputs):
+                out = os.path.join(tile_dir, f"{i:04d}_{os.path.splitext(os.path.basename(path))[0]}.laz")
+                result = classify_file(path, out, trajectory=trajectory, params=params,
+                                       progress=stages.part(0.9 * i / len(inputs), 0.9 * (i + 1) / len(inputs)))
+                messages += [f"{os.path.basename(path)}: {m}" for m in result.messages]
+                tile_out.append(out)
+            merged = merge_classified(tile_out, paths["classified"], progress=stages.part(0.9, 1.0))
+            messages.append(f"{merged['tiles']} tiles merged: {merged['points']} points, "
+                            f"{merged['duplicates']} duplicates from the overlaps dropped")
+            shutil.rmtree(tile_dir)
+
+        stages.begin("extract")
+        layers, std, crs_wkt = extract_cloud_file(paths["classified"], standard, progress=stages.part(0, 0.7))
+        # the places a wheelchair user (the standard's limits) cannot reach from the street
+        profile = Profile.wheelchair(std)
+        try:
+            layers["unreachable"] = unreachable(build_network(layers), profile)
+        except InputError as exc:  # no pedestrian surface at all: nothing to reach
+            layers["unreachable"] = []
+            messages.append(f"pedestrian network: {exc}")
+        stages(0.8)
+        write_gpkg(paths["gpkg"], {k: [(r["geometry"], r) for r in v] for k, v in layers.items()},
+                   dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]), crs_wkt)
+        export_osm(layers, crs_wkt, paths["osm"])
+        cloud = read_cloud(paths["classified"])
+        cls = np.asarray(cloud.las.classification)
+        xy = cloud.absolute_xyz()[:, :2]
+        write_class_geotiff(paths["classes"], xy, cls, crs_wkt, cell_m=_CLASS_CELL_M)
+        evaluation = None
+        if reference:
+            from .metrics import evaluate_files
+
+            evaluation = evaluate_files(paths["classified"], reference)
+        stages(1.0)
+
+        stages.begin("maps")
+        scan_name = os.path.splitext(os.path.basename(inputs[0]))[0] if len(inputs) == 1 else \
+            os.path.basename(os.path.dirname(os.path.abspath(inputs[0])))
+        if render_maps is not None:
+            maps = render_maps(staging, paths, layers)
+        else:
+            grid, x0, y1 = class_grid(xy, cls, _CLASS_CELL_M)
+            maps = {"Barriers over the classified points and the accessibility layers (matplotlib)":
+                    rpt.draw_map(grid, x0, y1, _CLASS_CELL_M, layers, scan_name)}
+        first = next((png for png in maps.values() if png), None)
+        if first:
+            with open(paths["map"], "wb") as fh:
+                fh.write(first)
+        else:
+            del paths["map"]
+        del cloud, xy
+        stages(1.0)
+
+        stages.begin("report")
+        summary = rpt.audit_summary(layers, rpt.class_count_names(cls), std, scan_name, tiles=len(inputs))
+        if evaluation is not None:
+            summary["evaluation"] = evaluation.as_rows()
+        with open(paths["summary"], "w", encoding="utf-8") as fh:
+            json.dump(summary, fh, indent=1)
+        with open(paths["report"], "w", encoding="utf-8") as fh:
+            fh.write(rpt.build_report(summary, layers, maps, evaluation, messages, std))
+        stages(1.0)
+
+        if export_pdf:
+            stages.begin("pdf")
+            export_pdf(staging, paths, summary, paths["pdf"])
+            stages(1.0)
+
+        # every stage succeeded: move the outputs into place
+        final = {}
+        for key, tmp in paths.items():
+            dest = os.path.join(output_dir, os.path.basename(tmp))
+            os.replace(tmp, dest)
+            final[key] = dest
+    finally:
+        with contextlib.suppress(OSError):
+            shutil.rmtree(staging)
+    log.info("audit written to %s", output_dir)
+    return AuditResult(output_dir=output_dir, paths=final, summary=summary, layers=layers, messages=messages)

@@ -1,0 +1,328 @@
+"""The audit report: one self-contained HTML page (images embedded, no network).
+
+:func:`audit_summary` condenses the accessibility layers into the figures a council asks
+for; :func:`build_report` lays them out with the barrier counts, a table of every staircase
+and ramp, the distributions of curb heights and sidewalk widths, the maps (PNG bytes from
+the caller: QGIS renders them inside QGIS, :func:`draw_map` with matplotlib elsewhere) and,
+when a reference was given, the classification table of ``evaluate``.
+"""
+import base64
+import datetime
+import html
+import io
+
+import numpy as np
+
+from . import classes as C
+from .features.schema import CODED_VALUES
+
+__all__ = ["audit_summary", "build_report", "draw_map", "histogram_png", "REPORT_SECTIONS"]
+
+#: id -> heading of every section, in order (tests and the PDF read them)
+REPORT_SECTIONS = {
+    "summary": "Summary of the surveyed area",
+    "barriers": "Barriers by reason and severity",
+    "maps": "Maps",
+    "stairs": "Staircases",
+    "ramps": "Ramps and curb ramps",
+    "sidewalks": "Sidewalks",
+    "unreachable": "Places a wheelchair user cannot reach from the street",
+    "distributions": "Curb heights and sidewalk widths",
+    "classification": "Classification of the points",
+}
+
+
+def _length(recs):
+    return float(sum(r.get("length_m") or 0.0 for r in recs))
+
+
+def audit_summary(layers, class_counts, standard, scan_name, tiles=1):
+    """The headline figures of an audit.
+
+    Parameters
+    ----------
+    layers : dict layer -> records (from ``extract_features``)
+    class_counts : dict class name -> number of points
+    standard : Standard
+    scan_name : str
+    tiles : int
+
+    Returns
+    -------
+    dict (JSON-serialisable)
+    """
+    curbs = layers.get("curbs", [])
+    by_kerb = {k: round(_length([r for r in curbs if r.get("kerb") == k]) / 1000.0, 4)
+               for k in CODED_VALUES["kerb"]}
+    ramps = layers.get("ramps", [])
+    barriers = layers.get("barriers", [])
+    counts = {}
+    for b in barriers:
+        key = (b.get("reason"), b.get("severity"))
+        counts[key] = counts.get(key, 0) + 1
+    sidewalks = layers.get("sidewalks", [])
+    return {
+        "scan": scan_name,
+        "tiles": tiles,
+        "standard": standard.id,
+        "standard_name": standard.name,
+        "points": int(sum(class_counts.values())),
+        "class_counts": {k: int(v) for k, v in class_counts.items()},
+        "curb_km": round(_length(curbs) / 1000.0, 4),
+        "curb_km_by_kerb": by_kerb,
+        "sidewalk_area_m2": round(float(sum(r.get("area_m2") or 0 for r in sidewalks)), 1),
+        "road_area_m2": round(float(sum(r.get("area_m2") or 0 for r in layers.get("roads", []))), 1),
+        "sidewalks": len(sidewalks),
+        "sidewalks_compliant": sum(1 for r in sidewalks if r.get("compliant")),
+        "stairs": len(layers.get("stairs", [])),
+        "stairs_compliant": sum(1 for r in layers.get("stairs", []) if r.get("compliant")),
+        "ramps": sum(1 for r in ramps if r.get("kind") == "ramp"),
+        "curb_ramps": sum(1 for r in ramps if r.get("kind") == "curb_ramp"),
+        "barriers": len(barriers),
+        "unreachable_places": len(layers.get("unreachable", [])),
+        "unreachable_m2": round(float(sum(r.get("area_m2") or 0 for r in layers.get("unreachable", []))), 1),
+        "barriers_by_reason_severity": [{"reason": r, "severity": s, "count": n}
+                                        for (r, s), n in sorted(counts.items(), key=lambda kv: -kv[1])],
+    }
+
+
+def _figure(width_in=6.4, height_in=3.0):
+    try:
+        from matplotlib.figure import Figure
+    except ImportError:  # the report then says the plot is missing
+        return None
+    # Figure, not pyplot: no global state, safe in a QGIS worker thread
+    return Figure(figsize=(width_in, height_in), dpi=110, layout="constrained")
+
+
+def _png(fig):
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    return buf.getvalue()
+
+
+def histogram_png(values, weights=None, bins=20, xlabel="", ylabel="", limits=()):
+    """A histogram as PNG bytes (None without matplotlib or values).
+
+    *limits*: [(x, label)] drawn as vertical lines (the standard's thresholds).
+    """
+    values = np.asarray([v for v in values if v is not None], dtype=float)
+    fig = _figure()
+    if fig is None or not len(values):
+        return None
+    ax = fig.add_subplot()
+    ax.hist(values, bins=bins, weights=None if weights is None else np.asarray(weights, dtype=float),
+            color="#4a78b5", edgecolor="white")
+    for x, label in limits:
+        ax.axvline(x, color="#c0392b", linestyle="--", linewidth=1)
+        ax.annotate(label, (x, 1), xycoords=("data", "axes fraction"), rotation=90, va="top", ha="right",
+                    fontsize=7, color="#c0392b")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    return _png(fig)
+
+
+def draw_map(grid, x0, y1, cell_m, layers, title=""):
+    """A map of the class grid with the layers and barriers over it (matplotlib), PNG bytes.
+
+    Used where QGIS is not running (the CLI); inside QGIS the maps are rendered by QGIS.
+    """
+    from .io.raster import CLASS_COLOURS
+
+    fig = _figure(9.0, 6.0)
+    if fig is None:
+        return None
+    ax = fig.add_subplot()
+    rgb = np.full(grid.shape + (3,), 255, dtype=np.uint8)
+    for code, colour in CLASS_COLOURS.items():
+        rgb[grid == code] = colour
+    extent = (x0, x0 + grid.shape[1] * cell_m, y1 - grid.shape[0] * cell_m, y1)
+    ax.imshow(rgb, extent=extent, interpolation="nearest")
+    colours = {"raised": "#d62728", "lowered": "#ff9f1c", "flush": "#2ca02c"}
+    for rec in layers.get("curbs", []):
+        xs, ys = rec["geometry"].xy
+        ax.plot(xs, ys, color=colours.get(rec.get("kerb"), "k"), linewidth=2)
+    for name, colour in (("stairs", "#1f3b99"), ("ramps", "#1b7a2e")):
+        for rec in layers.get(name, []):
+            geom = rec["geometry"]
+            for part in getattr(geom, "geoms", [geom]):
+                xs, ys = part.exterior.xy
+                ax.plot(xs, ys, color=colour, linewidth=1.5)
+    for rec in layers.get("unreachable", []):
+        geom = rec["geometry"]
+        for part in getattr(geom, "geoms", [geom]):
+            xs, ys = part.exterior.xy
+            ax.fill(xs, ys, facecolor="none", edgecolor="#b10026", hatch="///", linewidth=0.8)
+    pts = [r["geometry"] for r in layers.get("barriers", [])]
+    if pts:
+        ax.scatter([p.x for p in pts], [p.y for p in pts], marker="^", s=60, color="#e31a1c",
+                   edgecolor="black", zorder=5, label="barrier")
+        ax.legend(loc="upper right", fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=10)
+    ax.ticklabel_format(useOffset=False, style="plain")
+    ax.tick_params(labelsize=7)
+    return _png(fig)
+
+
+def _img(png, alt):
+    if not png:
+        return f"<p class='missing'>{html.escape(alt)}: not drawn (matplotlib is missing).</p>"
+    data = base64.b64encode(png).decode("ascii")
+    return f"<figure><img src='data:image/png;base64,{data}' alt='{html.escape(alt)}'><figcaption>" \
+           f"{html.escape(alt)}</figcaption></figure>"
+
+
+def _fmt(value):
+    if value is None:
+        return "–"
+    if isinstance(value, float):
+        return f"{value:.3f}".rstrip("0").rstrip(".") if abs(value) < 100 else f"{value:.1f}"
+    return html.escape(str(value))
+
+
+def _table(rows, columns, empty="none found"):
+    """*columns*: [(key, heading)]."""
+    if not rows:
+        return f"<p class='empty'>{html.escape(empty)}</p>"
+    head = "".join(f"<th>{html.escape(h)}</th>" for _, h in columns)
+    body = []
+    for row in rows:
+        cls = " class='fail'" if row.get("compliant") == 0 else ""
+        body.append(f"<tr{cls}>" + "".join(f"<td>{_fmt(row.get(k))}</td>" for k, _ in columns) + "</tr>")
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+_CSS = """
+body{font-family:'DejaVu Sans',Arial,sans-serif;margin:2em auto;max-width:1100px;color:#222;line-height:1.4}
+h1{font-size:1.6em;margin-bottom:.2em} h2{border-bottom:2px solid #4a78b5;padding-bottom:.2em;margin-top:1.6em}
+table{border-collapse:collapse;margin:.6em 0;font-size:.88em} th,td{border:1px solid #bbb;padding:3px 7px;text-align:right}
+th{background:#e8eef7} td:first-child,th:first-child{text-align:left} tr.fail td{background:#fde2e0}
+.kpi{display:flex;flex-wrap:wrap;gap:.8em} .kpi div{background:#f1f4f9;border-radius:6px;padding:.6em 1em;min-width:9em}
+.kpi b{display:block;font-size:1.5em} figure{margin:1em 0} img{max-width:100%;border:1px solid #ccc}
+figcaption{font-size:.85em;color:#555} .meta{color:#555;font-size:.9em} .missing,.empty{color:#777;font-style:italic}
+"""
+
+
+def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard=None):
+    """The audit report as one HTML string.
+
+    Parameters
+    ----------
+    summary : dict from :func:`audit_summary`
+    layers : dict layer -> records
+    maps : dict caption -> PNG bytes, optional
+    evaluation : metrics.Evaluation, optional (classification against a reference)
+    notes : iterable of str, what the classifier logged (assumptions made)
+    standard : Standard, optional (thresholds drawn on the plots)
+    """
+    s = summary
+    tiles = f" in {s['tiles']} tiles" if s["tiles"] > 1 else ""
+    out = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+           f"<title>Accessibility audit – {html.escape(s['scan'])}</title><style>{_CSS}</style></head><body>",
+           f"<h1>Accessibility audit – {html.escape(s['scan'])}</h1>",
+           f"<p class='meta'>Urban Ground, {datetime.date.today().isoformat()} · standard: "
+           f"{html.escape(s['standard_name'])} · {s['points']:,} points{tiles}</p>"]
+
+    out.append(f"<h2 id='summary'>{REPORT_SECTIONS['summary']}</h2><div class='kpi'>")
+    kpis = [(f"{s['curb_km']:.3f} km", "of curb"),
+            (f"{s['curb_km_by_kerb']['raised']:.3f} km", "raised curb"),
+            (f"{s['sidewalk_area_m2']:,.0f} m²", f"sidewalk ({s['sidewalks']} areas)"),
+            (f"{s['road_area_m2']:,.0f} m²", "road"),
+            (str(s["stairs"]), f"staircases ({s['stairs_compliant']} compliant)"),
+            (str(s["ramps"]), "ramps"), (str(s["curb_ramps"]), "curb ramps"),
+            (str(s["barriers"]), "barriers"),
+            (f"{s['unreachable_m2']:,.0f} m²", "unreachable by wheelchair")]
+    out += [f"<div><b>{html.escape(v)}</b>{html.escape(k)}</div>" for v, k in kpis]
+    out.append("</div>")
+
+    out.append(f"<h2 id='barriers'>{REPORT_SECTIONS['barriers']}</h2>")
+    reasons = CODED_VALUES["reason"]
+    severities = CODED_VALUES["severity"]
+    grid = {(r["reason"], r["severity"]): r["count"] for r in s["barriers_by_reason_severity"]}
+    rows = [dict({"reason": r}, **{sv: grid.get((r, sv), 0) for sv in severities},
+                 total=sum(grid.get((r, sv), 0) for sv in severities)) for r in reasons]
+    rows = [r for r in rows if r["total"]]
+    out.append(_table(rows, [("reason", "reason")] + [(sv, sv) for sv in severities] + [("total", "total")],
+                      empty="no barrier found"))
+
+    out.append(f"<h2 id='maps'>{REPORT_SECTIONS['maps']}</h2>")
+    for caption, png in (maps or {}).items():
+        out.append(_img(png, caption))
+
+    out.append(f"<h2 id='stairs'>{REPORT_SECTIONS['stairs']}</h2>")
+    stairs = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("stairs", []))]
+    out.append(_table(stairs, [("fid", "fid"), ("step_count", "steps"), ("riser_height_m", "riser (m)"),
+                               ("riser_min_m", "min"), ("riser_max_m", "max"), ("tread_depth_m", "tread (m)"),
+                               ("tread_min_m", "min"), ("tread_max_m", "max"), ("width_m", "width (m)"),
+                               ("total_rise_m", "rise (m)"), ("ramp_nearby", "ramp nearby"),
+                               ("compliant", "compliant"), ("issues", "issues")]))
+    out.append(f"<h2 id='ramps'>{REPORT_SECTIONS['ramps']}</h2>")
+    ramps = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("ramps", []))]
+    out.append(_table(ramps, [("fid", "fid"), ("kind", "kind"), ("running_slope_pct", "running slope (%)"),
+                              ("cross_slope_pct", "cross slope (%)"), ("length_m", "run (m)"),
+                              ("width_m", "width (m)"), ("rise_m", "rise (m)"), ("compliant", "compliant"),
+                              ("issues", "issues")]))
+    out.append(f"<h2 id='sidewalks'>{REPORT_SECTIONS['sidewalks']}</h2>")
+    walks = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("sidewalks", []))]
+    out.append(_table(walks, [("fid", "fid"), ("min_width_m", "min clear width (m)"),
+                              ("mean_width_m", "mean width (m)"), ("area_m2", "area (m²)"),
+                              ("length_m", "length (m)"), ("cross_slope_pct", "cross slope (%)"),
+                              ("running_slope_pct", "running slope (%)"), ("compliant", "compliant"),
+                              ("issues", "issues")]))
+
+    out.append(f"<h2 id='unreachable'>{REPORT_SECTIONS['unreachable']}</h2>")
+    lost = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("unreachable", []))]
+    if lost:
+        out.append(f"<p>On the pedestrian network (sidewalks, ramps, curb ramps, stairs, road crossings on a "
+                   f"0.5 m grid) with the limits of <i>{html.escape(lost[0]['profile'])}</i>: "
+                   f"{s['unreachable_m2']:,.0f} m² in {len(lost)} places cannot be reached from the road.</p>")
+    out.append(_table(lost, [("fid", "fid"), ("area_m2", "area (m²)"), ("surfaces", "on"),
+                             ("blocked_by", "cut off by")], empty="every walkable place can be reached"))
+
+    out.append(f"<h2 id='distributions'>{REPORT_SECTIONS['distributions']}</h2>")
+    curbs = layers.get("curbs", [])
+    limits_h, limits_w = [], []
+    if standard is not None:
+        for key, label in (("curb_lowered_max_m", "lowered max"), ("curb_flush_max_m", "flush max")):
+            try:
+                limits_h.append((100 * standard.value(key), label))
+            except KeyError:
+                pass
+        try:
+            limits_w.append((standard.value("walk_clear_width_min_m"), "min clear width"))
+        except KeyError:
+            pass
+    out.append(_img(histogram_png([100 * r["height_m"] if r.get("height_m") is not None else None for r in curbs],
+                                  weights=[r.get("length_m") or 0 for r in curbs if r.get("height_m") is not None],
+                                  xlabel="curb height (cm)", ylabel="curb length (m)", limits=limits_h),
+                    "Curb heights, weighted by stretch length"))
+    out.append(_img(histogram_png([r.get("min_width_m") for r in layers.get("sidewalks", [])], bins=10,
+                                  xlabel="narrowest clear width (m)", ylabel="sidewalks", limits=limits_w),
+                    "Sidewalk clear widths"))
+
+    out.append(f"<h2 id='classification'>{REPORT_SECTIONS['classification']}</h2>")
+    total = max(1, s["points"])
+    out.append(_table([{"class": k, "points": v, "share": f"{100 * v / total:.2f} %"}
+                       for k, v in s["class_counts"].items()],
+                      [("class", "class"), ("points", "points"), ("share", "share")]))
+    if evaluation is not None:
+        out.append("<p>Against the reference cloud (paper Eqs. 2–4):</p>")
+        out.append(_table([{"class": r["class"], "TP": r["TP"], "FP": r["FP"], "FN": r["FN"],
+                            "precision": r["precision"], "recall": r["recall"], "F1": r["F1"]}
+                           for r in evaluation.as_rows()],
+                          [(k, k) for k in ("class", "TP", "FP", "FN", "precision", "recall", "F1")]))
+    if notes:
+        out.append("<p class='meta'>Classifier notes:</p><ul class='meta'>"
+                   + "".join(f"<li>{html.escape(n)}</li>" for n in notes) + "</ul>")
+    out.append("</body></html>")
+    return "\n".join(out)
+
+
+def class_count_names(classification):
+    """{class name: count} of a classification array, in the order of the reports."""
+    counts = np.bincount(np.asarray(classification).astype(np.int64), minlength=256)
+    return {name: int(counts[code]) for code, name in C.CLASS_NAMES.items()}
+
+
+__all__ += ["class_count_names"]

@@ -1,0 +1,129 @@
+"""urbanground:accessibleroute: the route a user profile can take, or what blocks it."""
+from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessing,
+                       QgsProcessingParameterBoolean, QgsProcessingParameterDefinition, QgsProcessingParameterEnum,
+                       QgsProcessingParameterFeatureSink, QgsProcessingParameterFile, QgsProcessingParameterNumber,
+                       QgsProcessingParameterPoint, QgsProcessingOutputNumber, QgsProcessingOutputString, QgsWkbTypes)
+
+from .base import UrbanGroundAlgorithm, core_call
+
+__all__ = ["AccessibleRouteAlgorithm"]
+
+_PROFILES = ("wheelchair", "walking", "custom")
+_WKB = {"LineString": QgsWkbTypes.Type.LineString, "Polygon": QgsWkbTypes.Type.MultiPolygon,
+        "Point": QgsWkbTypes.Type.Point}
+_SINK_TYPE = {"LineString": QgsProcessing.SourceType.TypeVectorLine,
+              "Polygon": QgsProcessing.SourceType.TypeVectorPolygon,
+              "Point": QgsProcessing.SourceType.TypeVectorPoint}
+
+
+class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
+    LAYERS = "LAYERS"
+    START = "START"
+    END = "END"
+    PROFILE = "PROFILE"
+    STANDARD = "STANDARD"
+    MAX_KERB_M = "MAX_KERB_M"
+    MIN_WIDTH_M = "MIN_WIDTH_M"
+    MAX_SLOPE_PCT = "MAX_SLOPE_PCT"
+    STEPS_ALLOWED = "STEPS_ALLOWED"
+    CELL_M = "CELL_M"
+    GROUP = ("accessibility", "Accessibility")
+    REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "shapely", "networkx")
+
+    def name(self):
+        return "accessibleroute"
+
+    def displayName(self):  # noqa: N802
+        return self.tr("Accessible route")
+
+    def shortHelpString(self):  # noqa: N802
+        return self.tr(
+            "The shortest route between two points that a user can take on the accessibility layers "
+            "(the GeoPackage of 'Extract accessibility layers' or of the audit), or, when there is none, "
+            "the shortest route ignoring the user's limits with a point on every barrier that blocks it.\n\n"
+            "The network covers sidewalks, ramps, curb ramps, stairs and the road (to cross) on a 0.5 m grid; "
+            "its edges carry the clear width, running slope, the height of the curb crossed and the step "
+            "count. Profile 'wheelchair' takes the chosen standard's limits (the highest kerb a wheelchair "
+            "can still cross, the wheelchair passage width, its steepest ramp, no steps; a road-to-sidewalk "
+            "transition where no curb was measured counts as a barrier). 'walking' has no limits; 'custom' "
+            "uses the four values below.\n"
+            "Also outputs the places the profile cannot reach from the street (the road).")
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        from ..core.features.standards import STANDARD_IDS
+
+        self.addParameter(QgsProcessingParameterFile(
+            self.LAYERS, self.tr("Accessibility layers (GeoPackage)"), fileFilter="GeoPackage (*.gpkg)"))
+        self.addParameter(QgsProcessingParameterPoint(self.START, self.tr("Start")))
+        self.addParameter(QgsProcessingParameterPoint(self.END, self.tr("End")))
+        profile = QgsProcessingParameterEnum(self.PROFILE, self.tr("User profile"), options=list(_PROFILES),
+                                             defaultValue=_PROFILES[0])
+        profile.setUsesStaticStrings(True)
+        self.addParameter(profile)
+        standard = QgsProcessingParameterEnum(self.STANDARD, self.tr("Standard (for the wheelchair profile)"),
+                                              options=list(STANDARD_IDS), defaultValue=STANDARD_IDS[0])
+        standard.setUsesStaticStrings(True)
+        self.addParameter(standard)
+        Double = QgsProcessingParameterNumber.Type.Double
+        self.addParameter(QgsProcessingParameterNumber(
+            self.MAX_KERB_M, self.tr("Custom: highest kerb the user can cross (m)"), Double, 0.03, minValue=0))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.MIN_WIDTH_M, self.tr("Custom: narrowest clear width needed (m)"), Double, 0.8, minValue=0))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.MAX_SLOPE_PCT, self.tr("Custom: steepest running slope (%)"), Double, 8.33, minValue=0))
+        self.addParameter(QgsProcessingParameterBoolean(
+            self.STEPS_ALLOWED, self.tr("Custom: steps allowed"), defaultValue=False))
+        cell = QgsProcessingParameterNumber(self.CELL_M, self.tr("Network cell size (m)"), Double, 0.5,
+                                            minValue=0.1, maxValue=5)
+        cell.setFlags(cell.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+        self.addParameter(cell)
+        for key, label, gtype in (("ROUTE", "Route", "LineString"), ("BLOCKING", "Barriers on the route", "Point"),
+                                  ("UNREACHABLE", "Places unreachable from the street", "Polygon")):
+            self.addParameter(QgsProcessingParameterFeatureSink(key, self.tr(label), type=_SINK_TYPE[gtype]))
+        self.addOutput(QgsProcessingOutputNumber("FOUND", self.tr("1 when the profile can take the route")))
+        self.addOutput(QgsProcessingOutputNumber("LENGTH_M", self.tr("Route length (m)")))
+        self.addOutput(QgsProcessingOutputString("MESSAGE", self.tr("What blocks the route")))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        from ..core.features.standards import load_standard
+        from ..core.io.vector import read_gpkg
+        from ..core.network import ROUTE_LAYERS, Profile, accessible_route
+        from .sinks import sink_records
+
+        path = self.parameterAsFile(parameters, self.LAYERS, context)
+        layers, crs_wkt = core_call(read_gpkg, path)
+        crs = QgsCoordinateReferenceSystem.fromWkt(crs_wkt) if crs_wkt else QgsCoordinateReferenceSystem()
+        points = []
+        for key in (self.START, self.END):
+            point = self.parameterAsPoint(parameters, key, context, crs)
+            points.append((point.x(), point.y()))
+        kind = self.parameterAsString(parameters, self.PROFILE, context) or _PROFILES[0]
+        if kind == "wheelchair":
+            std = core_call(load_standard, self.parameterAsString(parameters, self.STANDARD, context))
+            profile = Profile.wheelchair(std)
+        elif kind == "walking":
+            profile = Profile.walking()
+        else:
+            profile = Profile(name="custom",
+                              max_kerb_m=self.parameterAsDouble(parameters, self.MAX_KERB_M, context),
+                              min_width_m=self.parameterAsDouble(parameters, self.MIN_WIDTH_M, context),
+                              max_slope_pct=self.parameterAsDouble(parameters, self.MAX_SLOPE_PCT, context),
+                              steps_allowed=self.parameterAsBoolean(parameters, self.STEPS_ALLOWED, context),
+                              unmeasured_kerb_passable=False)
+        feedback.pushInfo(self.tr(f"Profile: {profile}"))
+        feedback.setProgress(10)
+        out = core_call(accessible_route, layers, points[0], points[1], profile,
+                        self.parameterAsDouble(parameters, self.CELL_M, context))
+        feedback.setProgress(80)
+        results = {}
+        for key, layer in (("ROUTE", "route"), ("BLOCKING", "blocking"), ("UNREACHABLE", "unreachable")):
+            gtype, fields = ROUTE_LAYERS[layer]
+            results[key] = sink_records(self, parameters, key, context, fields, _WKB[gtype], crs,
+                                               out[layer], gtype)
+        res = out["result"]
+        if res["found"]:
+            feedback.pushInfo(self.tr(f"Route found: {res['length_m']:.1f} m"))
+        else:
+            feedback.pushWarning(res["message"])
+        results.update({"FOUND": int(res["found"]), "LENGTH_M": res["length_m"], "MESSAGE": res["message"]})
+        return results

@@ -1,0 +1,170 @@
+"""urbanground:audit: scan (or folder of tiles) -> classes -> layers -> barrier map -> report."""
+import os
+
+from qgis.core import (QgsApplication, QgsProcessingMultiStepFeedback,
+                       QgsProcessingOutputFile, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
+                       QgsProcessingParameterEnum, QgsProcessingParameterFile,
+                       QgsProcessingParameterFolderDestination, QgsVectorLayer)
+
+from .base import UrbanGroundAlgorithm, core_call, progress_callback
+
+__all__ = ["AuditAlgorithm", "load_audit_layers"]
+
+#: layers loaded into the project, top of the group first
+_LOAD_ORDER = ("barriers", "curbs", "unreachable", "stairs", "steps", "ramps", "sidewalks", "roads")
+
+
+def load_audit_layers(project, paths, group_name):
+    """Add the audit's layers to *project* in a new group *group_name* (top of the tree),
+    with the plugin's styles; returns the group."""
+    from .audit_render import class_raster_layer, style_layer
+
+    root = project.layerTreeRoot()
+    group = root.insertGroup(0, group_name)
+    for name in _LOAD_ORDER:
+        layer = QgsVectorLayer(f"{paths['gpkg']}|layername={name}", name, "ogr")
+        if not layer.isValid():
+            continue
+        style_layer(layer, name)
+        project.addMapLayer(layer, False)
+        group.addLayer(layer)
+    raster = class_raster_layer(paths["classes"])
+    if raster is not None:
+        project.addMapLayer(raster, False)
+        group.addLayer(raster)
+    return group
+
+
+class AuditAlgorithm(UrbanGroundAlgorithm):
+    INPUT = "INPUT"
+    INPUT_DIR = "INPUT_DIR"
+    TRAJECTORY = "TRAJECTORY"
+    STANDARD = "STANDARD"
+    STANDARD_FILE = "STANDARD_FILE"
+    CONFIG = "CONFIG"
+    REFERENCE = "REFERENCE"
+    PDF = "PDF"
+    LOAD_LAYERS = "LOAD_LAYERS"
+    OUTPUT_DIR = "OUTPUT_DIR"
+    GROUP = ("accessibility", "Accessibility")
+    REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "open3d", "shapely", "networkx")
+
+    def __init__(self):
+        super().__init__()
+        self._to_load = None  # per run: (paths, group name) for postProcessAlgorithm
+
+    def name(self):
+        return "audit"
+
+    def displayName(self):  # noqa: N802
+        return self.tr("Accessibility audit (scan to barrier map and report)")
+
+    def shortHelpString(self):  # noqa: N802
+        return self.tr(
+            "The whole audit in one run: classifies the scan (or every LAS/LAZ tile of a folder, merged "
+            "across tile borders), extracts the accessibility layers (curbs, stairs, steps, sidewalks, ramps, "
+            "roads, barriers), renders the barrier maps and writes a self-contained report.html and a "
+            "report.pdf (print layout) into the output folder, with classified.laz, accessibility.gpkg, "
+            "accessibility_osm.geojson, classes.tif, map.png and summary.json.\n\n"
+            "Outputs appear only when every stage succeeded: a cancel or an error leaves the folder as it "
+            "was. Outputs of an earlier audit in the same folder are replaced.\n"
+            "Trajectory: the scanner's path as CSV (time,x,y,z); without one the road is found from the scan "
+            "alone (see the log). Reference: a cloud with the same points whose classes are scored in the "
+            "report. The layers are loaded in a group 'Urban Ground — <scan name>' with their styles.")
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        from ..core.features.standards import STANDARD_IDS
+
+        las_filter = "LAS/LAZ (*.las *.laz *.LAS *.LAZ)"
+        self.addParameter(QgsProcessingParameterFile(
+            self.INPUT, self.tr("Point cloud (LAS/LAZ)"), fileFilter=las_filter, optional=True))
+        self.addParameter(QgsProcessingParameterFile(
+            self.INPUT_DIR, self.tr("…or a folder of LAS/LAZ tiles of one survey"),
+            behavior=QgsProcessingParameterFile.Behavior.Folder, optional=True))
+        self.addParameter(QgsProcessingParameterFile(
+            self.TRAJECTORY, self.tr("Trajectory (CSV: time,x,y,z)"), optional=True,
+            fileFilter="CSV (*.csv *.txt)"))
+        standard = QgsProcessingParameterEnum(
+            self.STANDARD, self.tr("Accessibility standard"), options=list(STANDARD_IDS),
+            defaultValue=STANDARD_IDS[0])
+        standard.setUsesStaticStrings(True)  # --STANDARD=ada2010 in qgis_process and models
+        self.addParameter(standard)
+        advanced = [
+            QgsProcessingParameterFile(self.STANDARD_FILE, self.tr("Own standard profile (JSON; overrides the "
+                                                                   "choice above)"), optional=True,
+                                       fileFilter="JSON (*.json)"),
+            QgsProcessingParameterFile(self.CONFIG, self.tr("Classifier parameters (JSON or TOML file)"),
+                                       optional=True, fileFilter="JSON/TOML (*.json *.toml)"),
+            QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference cloud to score the classes against"),
+                                       optional=True, fileFilter=las_filter),
+            QgsProcessingParameterBoolean(self.PDF, self.tr("Also write report.pdf (print layout)"),
+                                          defaultValue=True),
+            QgsProcessingParameterBoolean(self.LOAD_LAYERS, self.tr("Load the layers into the project"),
+                                          defaultValue=True),
+        ]
+        from qgis.core import QgsProcessingParameterDefinition
+
+        for param in advanced:
+            param.setFlags(param.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+            self.addParameter(param)
+        self.addParameter(QgsProcessingParameterFolderDestination(self.OUTPUT_DIR, self.tr("Output folder")))
+        for key, label in (("CLASSIFIED", "Classified point cloud"), ("GPKG", "Accessibility layers"),
+                           ("REPORT", "Report (HTML)"), ("REPORT_PDF", "Report (PDF)"), ("MAP", "Barrier map")):
+            self.addOutput(QgsProcessingOutputFile(key, self.tr(label)))
+        for key, label in (("BARRIERS", "Number of barriers"), ("STAIRS", "Number of staircases"),
+                           ("CURB_M", "Curb length (m)")):
+            self.addOutput(QgsProcessingOutputNumber(key, self.tr(label)))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        from ..core.audit import AUDIT_STAGES, audit_inputs, run_audit
+        from ..core.classify import load_params
+        from ..core.features.standards import STANDARD_IDS
+
+        inputs = core_call(audit_inputs, self.parameterAsFile(parameters, self.INPUT, context) or None,
+                           self.parameterAsFile(parameters, self.INPUT_DIR, context) or None)
+        trajectory = self.parameterAsFile(parameters, self.TRAJECTORY, context) or None
+        standard = (self.parameterAsFile(parameters, self.STANDARD_FILE, context)
+                    or self.parameterAsString(parameters, self.STANDARD, context) or STANDARD_IDS[0])
+        params = core_call(load_params, self.parameterAsFile(parameters, self.CONFIG, context) or None)
+        reference = self.parameterAsFile(parameters, self.REFERENCE, context) or None
+        output_dir = self.parameterAsString(parameters, self.OUTPUT_DIR, context)
+        want_pdf = self.parameterAsBoolean(parameters, self.PDF, context)
+        if trajectory is None:
+            feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
+        if len(inputs) > 1:
+            feedback.pushInfo(self.tr(f"{len(inputs)} tiles: {', '.join(os.path.basename(p) for p in inputs)}"))
+
+        from .audit_render import export_pdf, render_maps
+
+        stages = [s for s in AUDIT_STAGES if want_pdf or s != "pdf"]
+        multi = QgsProcessingMultiStepFeedback(len(stages), feedback)
+
+        def on_stage(name):
+            multi.setCurrentStep(stages.index(name))
+            feedback.pushInfo(self.tr(f"Stage {stages.index(name) + 1}/{len(stages)}: {name}"))
+
+        result = core_call(run_audit, inputs, output_dir, trajectory=trajectory, standard=standard, params=params,
+                           reference=reference, render_maps=render_maps, export_pdf=export_pdf if want_pdf else None,
+                           progress=progress_callback(multi, 0, 100), on_stage=on_stage, progress_per_stage=True,
+                           overwrite=True)
+        for msg in result.messages:
+            feedback.pushInfo(msg)
+        s = result.summary
+        feedback.pushInfo(self.tr(f"{s['barriers']} barriers, {s['stairs']} staircases, "
+                                  f"{1000 * s['curb_km']:.0f} m of curb; report: {result.paths['report']}"))
+        if self.parameterAsBoolean(parameters, self.LOAD_LAYERS, context) and \
+                QgsApplication.instance().platform() != "qgis_process":
+            self._to_load = (result.paths, f"Urban Ground — {s['scan']}")
+        return {self.OUTPUT_DIR: result.output_dir, "CLASSIFIED": result.paths["classified"],
+                "GPKG": result.paths["gpkg"], "REPORT": result.paths["report"],
+                "REPORT_PDF": result.paths.get("pdf"), "MAP": result.paths.get("map"),
+                "BARRIERS": s["barriers"], "STAIRS": s["stairs"], "CURB_M": round(1000 * s["curb_km"], 1)}
+
+    def postProcessAlgorithm(self, context, feedback):  # noqa: N802
+        # main thread: the project may be touched here, not in processAlgorithm
+        if self._to_load is not None and context.project() is not None:
+            paths, group = self._to_load
+            load_audit_layers(context.project(), paths, group)
+            feedback.pushInfo(self.tr(f"Layers loaded in the group '{group}'."))
+        self._to_load = None
+        return {}

@@ -1,0 +1,257 @@
+"""The audit end to end: core, CLI, processing.run, qgis_process, desktop; tiles; cancel."""
+import base64
+import json
+import os
+import re
+import subprocess
+
+import laspy
+import numpy as np
+import pytest
+
+from urban_ground.core.audit import AUDIT_OUTPUTS, AUDIT_STAGES, run_audit
+from urban_ground.core.errors import Cancelled, OutputError
+from urban_ground.core.report import REPORT_SECTIONS
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def _images(html_text):
+    return [base64.b64decode(b) for b in re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)", html_text)]
+
+
+def _check_report(path, n_maps):
+    with open(path, encoding="utf-8") as fh:
+        text = fh.read()
+    for sid, heading in REPORT_SECTIONS.items():
+        assert f"<h2 id='{sid}'>{heading}</h2>" in text, sid
+    assert "http://" not in text and "https://" not in text  # self-contained: nothing fetched
+    images = _images(text)
+    assert len(images) >= n_maps + 2  # the maps and the two distributions
+    for png in images:
+        assert png.startswith(PNG) and len(png) > 2000
+    return text
+
+
+def _outputs(folder):
+    return sorted(n for n in os.listdir(folder)) if os.path.isdir(folder) else []
+
+
+@pytest.fixture(scope="module")
+def core_audit(small_scene, tmp_path_factory):
+    scene, paths = small_scene
+    out = tmp_path_factory.mktemp("audit") / "out"
+    stages = []
+    result = run_audit([paths["scene"]], out, trajectory=paths["trajectory"], reference=paths["truth"],
+                       on_stage=stages.append)
+    return scene, paths, result, stages
+
+
+def test_core_audit_writes_every_output(core_audit):
+    scene, paths, result, stages = core_audit
+    assert stages == [s for s in AUDIT_STAGES if s != "pdf"]  # no PDF without QGIS
+    expected = {k: v for k, v in AUDIT_OUTPUTS.items() if k != "pdf"}
+    assert sorted(result.paths) == sorted(expected)
+    assert _outputs(result.output_dir) == sorted(expected.values())  # no staging folder left
+    classified = laspy.read(result.paths["classified"])
+    assert len(classified.points) == scene.n_points
+    text = _check_report(result.paths["report"], n_maps=1)
+    assert "Against the reference cloud" in text  # evaluate's table when a reference is given
+    with open(result.paths["summary"]) as fh:
+        summary = json.load(fh)
+    assert summary["points"] == scene.n_points
+    assert summary["stairs"] == len(result.layers["stairs"])
+    assert summary["barriers"] == len(result.layers["barriers"])
+    assert abs(1000 * summary["curb_km"] - sum(r["length_m"] for r in result.layers["curbs"])) < 0.5
+    assert {r["class"] for r in summary["evaluation"]} >= {"road", "sidewalk", "curb"}
+    from osgeo import gdal
+
+    ds = gdal.Open(result.paths["classes"])
+    band = ds.GetRasterBand(1)
+    assert band.GetColorTable() is not None
+    values = np.unique(band.ReadAsArray())
+    assert {11, 64, 65} <= set(values.tolist())
+
+
+def test_core_audit_refuses_to_overwrite_unless_asked(core_audit):
+    _, paths, result, _ = core_audit
+    before = {n: os.path.getmtime(os.path.join(result.output_dir, n)) for n in _outputs(result.output_dir)}
+    with pytest.raises(OutputError, match="exists"):
+        run_audit([paths["scene"]], result.output_dir, trajectory=paths["trajectory"])
+    after = {n: os.path.getmtime(os.path.join(result.output_dir, n)) for n in _outputs(result.output_dir)}
+    assert before == after
+
+
+@pytest.mark.parametrize("stage", [s for s in AUDIT_STAGES if s != "pdf"])
+def test_cancel_at_any_stage_leaves_no_output(small_scene, tmp_path, stage):
+    _, paths = small_scene
+    out = tmp_path / "out"
+
+    def on_stage(name):
+        if name == stage:
+            raise Cancelled("cancelled by the test")
+
+    with pytest.raises(Cancelled):
+        run_audit([paths["scene"]], out, trajectory=paths["trajectory"], on_stage=on_stage)
+    assert _outputs(out) == []
+
+
+def test_cancel_inside_classification_leaves_no_output(small_scene, tmp_path):
+    _, paths = small_scene
+    calls = []
+
+    def progress(fraction):
+        calls.append(fraction)
+        if len(calls) > 5:
+            raise Cancelled("cancelled by the test")
+
+    with pytest.raises(Cancelled):
+        run_audit([paths["scene"]], tmp_path / "out", trajectory=paths["trajectory"], progress=progress)
+    assert _outputs(tmp_path / "out") == []
+
+
+def test_merge_keeps_each_point_once_from_the_tile_it_lies_deepest_in(tmp_path):
+    from urban_ground.core.tiles import merge_classified
+
+    header = laspy.LasHeader(point_format=6, version="1.4")
+    header.scales = [0.001] * 3
+    header.add_extra_dim(laspy.ExtraBytesParams(name="region", type=np.int32))
+    rng = np.random.default_rng(1)
+    x = np.round(rng.uniform(0, 20, 400), 3)
+    y = np.round(rng.uniform(0, 5, 400), 3)
+    tiles = []
+    for i, (lo, hi) in enumerate(((0, 12), (8, 20))):  # overlap 8-12 m
+        keep = (x >= lo) & (x <= hi)
+        las = laspy.LasData(header)
+        las.points = laspy.ScaleAwarePointRecord.zeros(int(keep.sum()), header=header)
+        las.x, las.y, las.z = x[keep], y[keep], np.zeros(keep.sum())
+        las.gps_time = np.arange(400)[keep].astype(float)
+        las.classification = np.full(keep.sum(), 11 if i == 0 else 64, dtype=np.uint8)
+        las["region"] = np.full(keep.sum(), 3, dtype=np.int32)
+        path = tmp_path / f"t{i}.las"
+        las.write(str(path))
+        tiles.append(str(path))
+    stats = merge_classified(tiles, str(tmp_path / "merged.las"))
+    merged = laspy.read(str(tmp_path / "merged.las"))
+    assert stats["points"] == 400 and len(merged.points) == 400
+    assert stats["duplicates"] == int(((x >= 8) & (x <= 12)).sum())
+    order = np.argsort(np.asarray(merged.gps_time))
+    mx = np.asarray(merged.x)[order]
+    cls = np.asarray(merged.classification)[order]
+    # an overlap point comes from the tile whose centre is nearer: tile 0 left of 10 m
+    assert np.all(cls[(mx > 8) & (mx < 9.9)] == 11)
+    assert np.all(cls[(mx > 10.1) & (mx < 12)] == 64)
+    assert set(np.unique(np.asarray(merged["region"]))) == {3, 7}  # region ids unique per tile
+
+
+def test_tiled_audit_matches_the_whole_scene(small_scene, tmp_path):
+    """A folder of overlapping tiles gives the staircases and curbs of the whole scene."""
+    from urban_ground.core.tiles import cut_tiles
+
+    _, paths = small_scene
+    tiles = cut_tiles(paths["scene"], tmp_path / "tiles", n_tiles=3, overlap_m=2.0)
+    assert len(tiles) == 3
+    whole = run_audit([paths["scene"]], tmp_path / "whole", trajectory=paths["trajectory"])
+    tiled = run_audit(tiles, tmp_path / "tiled", trajectory=paths["trajectory"])
+    a, b = laspy.read(whole.paths["classified"]), laspy.read(tiled.paths["classified"])
+    assert len(a.points) == len(b.points)  # every point once: none lost, none doubled
+    assert tiled.summary["tiles"] == 3
+    assert len(tiled.layers["stairs"]) == len(whole.layers["stairs"])
+    length = {k: sum(r["length_m"] for r in v.layers["curbs"]) for k, v in (("whole", whole), ("tiled", tiled))}
+    assert abs(length["tiled"] - length["whole"]) < 0.1 * length["whole"]
+
+
+def test_cli_audit(small_scene, tmp_path, cli):
+    _, paths = small_scene
+    out = tmp_path / "cli"
+    result = cli("audit", paths["scene"], "--trajectory", paths["trajectory"], "--output-dir", out)
+    assert result.returncode == 0, result.stderr
+    assert "barriers" in result.stdout and str(out) in result.stdout
+    assert os.path.isfile(out / "report.html")
+    again = cli("audit", paths["scene"], "--trajectory", paths["trajectory"], "--output-dir", out)
+    assert again.returncode == 2
+    assert "exists" in again.stderr and "Traceback" not in again.stderr
+    assert len(again.stderr.strip().splitlines()) == 1
+    both = cli("audit", paths["scene"], "--input-dir", tmp_path, "--output-dir", tmp_path / "x")
+    assert both.returncode == 2 and "not both" in both.stderr
+
+
+def test_processing_audit_with_qgis_maps_and_pdf(qgis_app, small_scene, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingFeedback
+
+    _, paths = small_scene
+    out = tmp_path / "qgis"
+    feedback = QgsProcessingFeedback()
+    progress = []
+    feedback.progressChanged.connect(progress.append)
+    res = processing.run("urbanground:audit", {"INPUT": paths["scene"], "TRAJECTORY": paths["trajectory"],
+                                               "STANDARD": "ada2010", "OUTPUT_DIR": str(out),
+                                               "LOAD_LAYERS": False}, feedback=feedback)
+    assert res["OUTPUT_DIR"] == str(out)
+    text = _check_report(res["REPORT"], n_maps=2)
+    assert "rendered by QGIS" in text and "ADA" in text
+    with open(res["REPORT_PDF"], "rb") as fh:
+        pdf = fh.read()
+    assert pdf.startswith(b"%PDF") and len(re.findall(rb"/Type\s*/Page[^s]", pdf)) >= 2
+    with open(res["MAP"], "rb") as fh:
+        assert fh.read(8) == PNG
+    with open(out / "summary.json") as fh:
+        assert res["BARRIERS"] == json.load(fh)["barriers"]
+    assert max(progress) == pytest.approx(100, abs=1)
+
+
+def test_processing_audit_cancel_leaves_no_output(qgis_app, small_scene, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
+
+    _, paths = small_scene
+    out = tmp_path / "cancelled"
+    feedback = QgsProcessingFeedback()
+    feedback.progressChanged.connect(lambda p: feedback.cancel() if p > 5 else None)
+    with pytest.raises(QgsProcessingException, match="Cancelled"):
+        processing.run("urbanground:audit", {"INPUT": paths["scene"], "TRAJECTORY": paths["trajectory"],
+                                             "OUTPUT_DIR": str(out), "LOAD_LAYERS": False}, feedback=feedback)
+    assert _outputs(out) == []
+
+
+def test_qgis_process_audit(small_scene, tmp_path, qgis_process):
+    _, paths = small_scene
+    out = tmp_path / "qp"
+    result = qgis_process("run", "urbanground:audit", f"--INPUT={paths['scene']}",
+                          f"--TRAJECTORY={paths['trajectory']}", f"--OUTPUT_DIR={out}", "--PDF=false")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert sorted(_outputs(out)) == sorted(v for k, v in AUDIT_OUTPUTS.items() if k != "pdf")
+
+
+@pytest.mark.desktop
+def test_desktop_menu_toolbar_group_and_clean_unload(small_scene, tmp_path):
+    import shutil
+
+    if shutil.which("xvfb-run") is None:
+        pytest.skip("xvfb-run is not installed")
+    _, paths = small_scene
+    shot = os.path.join(ROOT, "build", "screenshots", "audit_desktop.png")
+    for f in (shot, shot + ".txt"):
+        if os.path.exists(f):
+            os.remove(f)
+    env = dict(os.environ, URBAN_GROUND_SHOT=shot, URBAN_GROUND_INPUT=paths["scene"],
+               URBAN_GROUND_TRAJECTORY=paths["trajectory"], URBAN_GROUND_OUT=str(tmp_path / "desk"))
+    env.pop("DISPLAY", None)
+    env.pop("QT_QPA_PLATFORM", None)
+    result = subprocess.run([os.path.join(ROOT, "scripts", "qgis_desktop"), "--code",
+                             os.path.join(ROOT, "scripts", "screenshot_audit.py")],
+                            capture_output=True, text=True, timeout=300, env=env)
+    assert os.path.isfile(shot + ".txt"), result.stdout + result.stderr
+    found = dict(line.split(": ", 1) for line in open(shot + ".txt").read().splitlines() if ": " in line)
+    assert "audit_error" not in found, found
+    assert found["actions"].split() == ["UrbanGround_audit", "UrbanGround_classify",
+                                        "UrbanGround_extractaccessibility"]
+    assert found["toolbars"] == "1" and found["toolbar_actions"] == "UrbanGround_audit"
+    assert "Urban Ground — scene" in found["groups"]
+    assert found["group_layers"].split() == ["barriers", "curbs", "unreachable", "stairs", "steps", "ramps", "sidewalks",
+                                             "roads", "classes"]
+    assert found["after_unload"] == "actions=0 toolbars=0 provider=False"
+    assert found["after_reload"] == "actions=3 toolbars=1 provider=1"
+    assert os.path.getsize(shot) > 50_000
