@@ -229,10 +229,11 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
             grid, x0, y1 = class_grid(xy, cls, _CLASS_CELL_M)
             maps = {"Barriers over the classified points and the accessibility layers (matplotlib)":
                     rpt.draw_map(grid, x0, y1, _CLASS_CELL_M, layers, scan_name)}
-        first = next((png for png in maps.values() if png), None)
-        if first:
+        # map.png: the last map, the fullest one (the layers and barriers over the classes)
+        last = next((png for png in reversed(list(maps.values())) if png), None)
+        if last:
             with open(paths["map"], "wb") as fh:
-                fh.write(first)
+                fh.write(last)
         else:
             del paths["map"]
         del cloud, xy

@@ -255,3 +255,28 @@ def test_desktop_menu_toolbar_group_and_clean_unload(small_scene, tmp_path):
     assert found["after_unload"] == "actions=0 toolbars=0 provider=False"
     assert found["after_reload"] == "actions=3 toolbars=1 provider=1"
     assert os.path.getsize(shot) > 50_000
+
+
+def test_audit_runs_as_a_step_of_a_model(qgis_app, small_scene, tmp_path):
+    """The model designer's way: the audit as a child algorithm fed by model inputs."""
+    import processing
+    from qgis.core import (QgsProcessingModelAlgorithm, QgsProcessingModelChildAlgorithm,
+                           QgsProcessingModelChildParameterSource, QgsProcessingModelParameter,
+                           QgsProcessingParameterFile)
+
+    _, paths = small_scene
+    model = QgsProcessingModelAlgorithm("audit one scan", "tests")
+    for name in ("scan", "trajectory"):
+        model.addModelParameter(QgsProcessingParameterFile(name, name), QgsProcessingModelParameter(name))
+    child = QgsProcessingModelChildAlgorithm("urbanground:audit")
+    child.setChildId("audit")
+    source = QgsProcessingModelChildParameterSource
+    child.addParameterSources("INPUT", [source.fromModelParameter("scan")])
+    child.addParameterSources("TRAJECTORY", [source.fromModelParameter("trajectory")])
+    child.addParameterSources("OUTPUT_DIR", [source.fromStaticValue(str(tmp_path / "model"))])
+    child.addParameterSources("PDF", [source.fromStaticValue(False)])
+    child.addParameterSources("LOAD_LAYERS", [source.fromStaticValue(False)])
+    model.addChildAlgorithm(child)
+    processing.run(model, {"scan": paths["scene"], "trajectory": paths["trajectory"]})
+    assert os.path.isfile(tmp_path / "model" / "report.html")
+    assert os.path.isfile(tmp_path / "model" / "accessibility.gpkg")
