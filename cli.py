@@ -168,21 +168,14 @@ def _point(text, what):
 
 
 def _cmd_route(args):
-    from .core.features.standards import load_standard
     from .core.io import check_output_path
     from .core.io.vector import read_gpkg, write_gpkg
     from .core.network import ROUTE_LAYERS, Profile, accessible_route
 
     check_output_path(args.output, inputs=[args.layers], overwrite=True)
     start, end = _point(args.start, "--from"), _point(args.end, "--to")
-    if args.profile == "wheelchair":
-        profile = Profile.wheelchair(load_standard(args.standard))
-    elif args.profile == "walking":
-        profile = Profile.walking()
-    else:
-        profile = Profile(name="custom", max_kerb_m=args.max_kerb_m, min_width_m=args.min_width_m,
-                          max_slope_pct=args.max_slope_pct, steps_allowed=args.steps_allowed,
-                          unmeasured_kerb_passable=False)
+    profile = Profile.named(args.profile, args.standard, max_kerb_m=args.max_kerb_m, min_width_m=args.min_width_m,
+                            max_slope_pct=args.max_slope_pct, steps_allowed=args.steps_allowed)
     layers, crs_wkt = read_gpkg(args.layers)
     out = accessible_route(layers, start, end, profile, cell_m=args.cell_m)
     write_gpkg(args.output, {k: [(r["geometry"], r) for r in out[k]] for k in ROUTE_LAYERS}, ROUTE_LAYERS, crs_wkt)

@@ -86,6 +86,21 @@ class Profile:
                    max_slope_pct=standard.ramp_max_slope_pct(0.0), steps_allowed=False,
                    unmeasured_kerb_passable=False)
 
+    @classmethod
+    def named(cls, kind, standard="iso21542", **limits):
+        """'wheelchair' (of *standard*, an id, path or Standard), 'walking', or 'custom'
+        with *limits* (max_kerb_m, min_width_m, max_slope_pct, steps_allowed); a custom
+        profile takes an unmeasured kerb as a barrier."""
+        if kind == "wheelchair":
+            from .features.standards import load_standard
+
+            return cls.wheelchair(load_standard(standard))
+        if kind == "walking":
+            return cls.walking()
+        if kind == "custom":
+            return cls(name="custom", unmeasured_kerb_passable=False, **limits)
+        raise InputError(f"Unknown user profile {kind!r}: use wheelchair, walking or custom.")
+
     def violations(self, edge):
         """[(attribute, value, limit)] of an edge's attributes this profile refuses."""
         out = []

@@ -85,7 +85,6 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         self.addOutput(QgsProcessingOutputString("MESSAGE", self.tr("What blocks the route")))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..core.features.standards import load_standard
         from ..core.io.vector import read_gpkg
         from ..core.network import ROUTE_LAYERS, Profile, accessible_route
         from .sinks import sink_records
@@ -97,19 +96,13 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         for key in (self.START, self.END):
             point = self.parameterAsPoint(parameters, key, context, crs)
             points.append((point.x(), point.y()))
-        kind = self.parameterAsString(parameters, self.PROFILE, context) or _PROFILES[0]
-        if kind == "wheelchair":
-            std = core_call(load_standard, self.parameterAsString(parameters, self.STANDARD, context))
-            profile = Profile.wheelchair(std)
-        elif kind == "walking":
-            profile = Profile.walking()
-        else:
-            profile = Profile(name="custom",
-                              max_kerb_m=self.parameterAsDouble(parameters, self.MAX_KERB_M, context),
-                              min_width_m=self.parameterAsDouble(parameters, self.MIN_WIDTH_M, context),
-                              max_slope_pct=self.parameterAsDouble(parameters, self.MAX_SLOPE_PCT, context),
-                              steps_allowed=self.parameterAsBoolean(parameters, self.STEPS_ALLOWED, context),
-                              unmeasured_kerb_passable=False)
+        profile = core_call(
+            Profile.named, self.parameterAsString(parameters, self.PROFILE, context) or _PROFILES[0],
+            self.parameterAsString(parameters, self.STANDARD, context),
+            max_kerb_m=self.parameterAsDouble(parameters, self.MAX_KERB_M, context),
+            min_width_m=self.parameterAsDouble(parameters, self.MIN_WIDTH_M, context),
+            max_slope_pct=self.parameterAsDouble(parameters, self.MAX_SLOPE_PCT, context),
+            steps_allowed=self.parameterAsBoolean(parameters, self.STEPS_ALLOWED, context))
         feedback.pushInfo(self.tr(f"Profile: {profile}"))
         feedback.setProgress(10)
         out = core_call(accessible_route, layers, points[0], points[1], profile,

@@ -147,3 +147,20 @@ def test_qgis_process_accessible_route(tmp_path, qgis_process):
                           "--PROFILE=wheelchair", *[f"--{k}={v}" for k, v in out.items()])
     assert result.returncode == 0, result.stdout + result.stderr
     assert "FOUND:\t0" in result.stdout and "kerb_too_high" in result.stdout
+
+
+def test_cli_route(tmp_path, cli):
+    from urban_ground.core.features.schema import LAYERS
+    from urban_ground.core.io.vector import read_gpkg, write_gpkg
+
+    gpkg = str(tmp_path / "layers.gpkg")
+    write_gpkg(gpkg, {k: [(r["geometry"], r) for r in v] for k, v in _street().items()}, LAYERS)
+    out = tmp_path / "route.gpkg"
+    blocked = cli("route", gpkg, "--from", "10,3", "--to", "10,8", "--output", out)
+    assert blocked.returncode == 1 and "kerb_too_high" in blocked.stdout
+    layers, _ = read_gpkg(str(out))
+    assert [r["reason"] for r in layers["blocking"]] == ["kerb_too_high"] and layers["route"][0]["found"] == 0
+    walked = cli("route", gpkg, "--from", "10,3", "--to", "10,8", "--profile", "walking", "--output", out)
+    assert walked.returncode == 0 and "Route for walking" in walked.stdout
+    bad = cli("route", gpkg, "--from", "10;3", "--to", "10,8", "--output", out)
+    assert bad.returncode == 2 and "X,Y" in bad.stderr and "Traceback" not in bad.stderr
