@@ -206,8 +206,8 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
 
         frame = curbs.trajectory_frame(xyz[:, :2], traj_xy, return_tangent=True)
     if params.curb_profiles:
-        labels, fixed, curb_msg = _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame[:2],
-                                                           params, nb, split_radius)
+        labels, fixed, curb_msg, curb_lines = _curb_profile_refinement(xyz, labels, ground_pts, road_regions,
+                                                                       frame[:2], params, nb, split_radius)
         messages.append(curb_msg)
 
     st.start("geometric")
@@ -230,6 +230,15 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
     cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
     cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
+    if params.curb_profiles:
+        from . import curbs
+
+        # where the scan is sparse the face is placed less precisely: the band widens to the
+        # local point spacing
+        band = np.maximum(params.curb_face_band_m, spacing) if params.adapt_to_density else params.curb_face_band_m
+        cls, n_moved = curbs.curb_face_test(frame[0], frame[1], xyz[:, 2], cls, curb_lines, band,
+                                            C.CURB, C.ROAD, C.SIDEWALK)
+        messages.append(f"curb faces: {n_moved} curb points off the measured face moved to road or sidewalk")
     if params.detect_ramps:
         from . import ramps
 
@@ -284,8 +293,8 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame, param
 
     *frame*: (s, t) of every point in the trajectory's frame.
 
-    Returns new labels, the fixed classes of regions ({region: 'road' | 'curb'}) and a
-    message for the log.
+    Returns new labels, the fixed classes of regions ({region: 'road' | 'curb'}), a
+    message for the log and the CurbLines measured.
     """
     from . import curbs
     from .segmentation import connected_components_within, relabel
@@ -338,7 +347,7 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame, param
            f"(median {heights[1] if heights[1] is None else round(heights[1], 3)} m), right on "
            f"{100 * found[-1]:.0f} % (median {heights[-1] if heights[-1] is None else round(heights[-1], 3)} m); "
            f"{int(curb.sum())} curb points")
-    return labels, fixed, msg
+    return labels, fixed, msg, lines
 
 
 def _region_z_range(xyz, labels, r):

@@ -19,7 +19,7 @@ from scipy.spatial import cKDTree
 from ..geometry import resample_polyline
 from .segmentation import group_median
 
-__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "road_level"]
+__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "curb_face_test", "road_level"]
 
 
 def trajectory_frame(xy, traj_xy, step_m=0.25, return_tangent=False):
@@ -189,3 +189,41 @@ def curb_points(s, t, z, lines, band_m=0.12, margin_m=0.006):
             between = (z > foot + margin_m) & (z < top - margin_m)
         mask |= near & between & np.isfinite(off)
     return mask
+
+
+def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_code):
+    """Keep the class curb only on the face of a measured curb.
+
+    Where the profiles measured a curb line at a point's station (on its side of the
+    trajectory), a curb point must lie within *band_m* of the face and between the road
+    (foot) and sidewalk (top) levels there; otherwise it goes to the road, when below half
+    the curb height, or to the sidewalk. Curb points where no line was measured keep
+    their class.
+
+    Returns
+    -------
+    cls : ndarray (N,) uint8, a copy
+    moved : int
+    """
+    cls = cls.copy()
+    idx = np.flatnonzero(cls == curb_code)
+    if not len(idx):
+        return cls, 0
+    side = np.where(t[idx] >= 0, 1, -1)
+    off = np.full(len(idx), np.nan)
+    foot = np.full(len(idx), np.nan)
+    top = np.full(len(idx), np.nan)
+    for sd in (1, -1):
+        m = side == sd
+        off[m] = lines.at(sd, s[idx[m]])
+        foot[m] = lines.at(sd, s[idx[m]], "foot_z")
+        top[m] = lines.at(sd, s[idx[m]], "top_z")
+    measured = np.isfinite(off) & np.isfinite(foot) & np.isfinite(top) & (top > foot)
+    d = t[idx] * side - off  # > 0 behind the face, on the sidewalk side
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rel = (z[idx] - foot) / (top - foot)
+    band = np.broadcast_to(np.asarray(band_m, dtype=np.float64), cls.shape)[idx]
+    off_face = measured & ((np.abs(d) > band) | (rel < 0.0) | (rel > 1.0))
+    cls[idx[off_face & (rel < 0.5)]] = road_code
+    cls[idx[off_face & ~(rel < 0.5)]] = sidewalk_code
+    return cls, int(off_face.sum())

@@ -107,6 +107,13 @@ class ClassifierParams:
     """Half-width of the band around a curb line whose points between road and sidewalk
     level are curb (the face and bevel of the stone). Chosen on the street scene of seed 1
     (F1 0.90 there; 0.12 m gave 0.84)."""
+    curb_face_band_m: float = 0.04
+    """Where a curb line was measured, a point keeps the class curb only within this distance
+    of the face and between the road and sidewalk levels there; others go to road (below
+    half the curb height) or sidewalk (above). The stone's bevel is 2 cm deep and the line
+    is placed to about 2 cm. With adapt_to_density the band is at least the local point
+    spacing (a sparse scan places the face less precisely). Chosen on the street scene of seed 1 (curb F1 0.83 -> 0.91 in
+    a replay of the rule; 0.05 m gave 0.89) and checked on street seed 2 and lowcurb seed 1."""
     detect_stairs: bool = True
     """Find stairs in a height map of the ground (core/classify/stairs.py): flat levels one
     riser apart, treads between two risers. Catches the small, sparse steps a vehicle scan
@@ -162,6 +169,7 @@ class ClassifierParams:
             "fragment_max_distance_m": 0 <= self.fragment_max_distance_m <= 5,
             "min_curb_height_m": 0.005 <= self.min_curb_height_m <= 0.3,
             "curb_band_m": 0.01 <= self.curb_band_m <= 1,
+            "curb_face_band_m": 0.005 <= self.curb_face_band_m <= 1,
             "normal_radius_m": 0.01 <= self.normal_radius_m <= 5,
             "ramp_min_slope": 0 < self.ramp_min_slope < self.ramp_max_slope,
             "ramp_max_slope": self.ramp_min_slope < self.ramp_max_slope <= 1,
