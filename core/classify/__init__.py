@@ -226,6 +226,12 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
         final = _geometry_only(prelim, pairs)
         messages.append("geometry only: topological verification skipped (paper's ablation, Fig. 16)")
 
+    if params.walk_fragments:
+        final, n_frag = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params)
+        if n_frag:
+            messages.append(f"walk fragments: {n_frag} small horizontal regions rejected as treads joined the "
+                            f"sidewalk they are part of")
+
     st.start("fragments")
     code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
     cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
@@ -256,6 +262,54 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     st.finish()
     return ClassificationResult(classification=cls, region=labels, region_class=final,
                                 messages=messages, seconds=st.seconds, region_prelim=prelim)
+
+
+def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
+    """Rejected horizontal fragments of one walking surface become sidewalk.
+
+    Where the scan is sparse (a plaza 10-30 m from the vehicle) one surface breaks into
+    many horizontal regions, each narrower than the passage width: the geometric step calls
+    them treads and topology rejects them (no riser). Adjacent horizontal regions whose
+    centroids lie within ``walk_fragment_level_m`` of each other form one surface; its
+    rejected regions become sidewalk when the surface holds a verified sidewalk, or when
+    it covers at least ``walk_fragment_min_area_m2`` at most ``walk_fragment_max_height_m``
+    above the road (car roofs stand higher). Returns (final, number of regions changed).
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    final = np.asarray(final, dtype=object).copy()
+    n = len(final)
+    horizontal = np.isin(prelim, ("tread", "sidewalk"))
+    rejected = horizontal & (final == "other")
+    if not rejected.any() or not len(pairs):
+        return final, 0
+    member = rejected | (horizontal & (final == "sidewalk"))
+    z = feat["centroid"][:, 2]
+    a, b = pairs[:, 0], pairs[:, 1]
+    keep = member[a] & member[b] & (np.abs(z[a] - z[b]) < params.walk_fragment_level_m)
+    graph = coo_matrix((np.ones(int(keep.sum())), (a[keep], b[keep])), shape=(n, n))
+    _, comp = connected_components(graph, directed=False)
+    area = np.bincount(comp, weights=np.where(member, feat["area_m2"], 0.0), minlength=comp.max() + 1)
+    has_walk = np.bincount(comp, weights=(member & (final == "sidewalk")).astype(float), minlength=comp.max() + 1) > 0
+    ok_height = np.ones(n, dtype=bool)
+    road = np.isin(final, ("road",))
+    if frame is not None and road.any():
+        from . import curbs
+
+        s_pts = frame[0]
+        pts = labels >= 0
+        s_region = np.bincount(labels[pts], weights=s_pts[pts], minlength=n) / np.maximum(
+            np.bincount(labels[pts], minlength=n), 1)
+        on_road = np.isin(labels, np.flatnonzero(road))
+        level = curbs.road_level(s_pts[on_road], np.zeros(int(on_road.sum())), xyz[on_road, 2])
+        if level is not None:
+            above = z - level(s_region)
+            ok_height = (above > -0.3) & (above < params.walk_fragment_max_height_m)
+    big = area[comp] >= params.walk_fragment_min_area_m2
+    change = rejected & (has_walk[comp] | big) & ok_height
+    final[change] = "sidewalk"
+    return final, int(change.sum())
 
 
 def _stairs_from_levels(xyz, cls, labels, params):

@@ -114,6 +114,18 @@ class ClassifierParams:
     is placed to about 2 cm. With adapt_to_density the band is at least the local point
     spacing (a sparse scan places the face less precisely). Chosen on the street scene of seed 1 (curb F1 0.83 -> 0.91 in
     a replay of the rule; 0.05 m gave 0.89) and checked on street seed 2 and lowcurb seed 1."""
+    walk_fragments: bool = True
+    """Join to the sidewalk the horizontal fragments of one walking surface that topology
+    rejected as treads (a sparse, far plaza breaks into regions narrower than the passage
+    width); see walk_fragment_*."""
+    walk_fragment_level_m: float = 0.05
+    """Adjacent horizontal regions whose centroids lie this close in height are one
+    surface (a riser is at least 8 cm; a 2 % slope over 2 m between centroids is 4 cm)."""
+    walk_fragment_min_area_m2: float = 8.0
+    """A surface of fragments this large is walkable ground (the largest porch,
+    stair_porch_max_area_m2)."""
+    walk_fragment_max_height_m: float = 1.2
+    """...and at most this high above the road (car roofs stand 1.4 m and more)."""
     detect_stairs: bool = True
     """Find stairs in a height map of the ground (core/classify/stairs.py): flat levels one
     riser apart, treads between two risers. Catches the small, sparse steps a vehicle scan
@@ -170,6 +182,9 @@ class ClassifierParams:
             "min_curb_height_m": 0.005 <= self.min_curb_height_m <= 0.3,
             "curb_band_m": 0.01 <= self.curb_band_m <= 1,
             "curb_face_band_m": 0.005 <= self.curb_face_band_m <= 1,
+            "walk_fragment_level_m": 0.0 < self.walk_fragment_level_m <= 0.5,
+            "walk_fragment_min_area_m2": 0.0 <= self.walk_fragment_min_area_m2,
+            "walk_fragment_max_height_m": 0.0 < self.walk_fragment_max_height_m <= 10,
             "normal_radius_m": 0.01 <= self.normal_radius_m <= 5,
             "ramp_min_slope": 0 < self.ramp_min_slope < self.ramp_max_slope,
             "ramp_max_slope": self.ramp_min_slope < self.ramp_max_slope <= 1,
