@@ -77,6 +77,7 @@ def _check_output_dir(output_dir, inputs, overwrite):
     os.makedirs(output_dir, exist_ok=True)
     if not os.access(output_dir, os.W_OK):
         raise OutputError(f"Output folder '{output_dir}' is not writable; choose another.")
+    _remove_stale_staging(output_dir)
     reals = {os.path.realpath(p) for p in inputs}
     for name in AUDIT_OUTPUTS.values():
         path = os.path.join(output_dir, name)
@@ -87,6 +88,23 @@ def _check_output_dir(output_dir, inputs, overwrite):
             raise OutputError(f"Output '{path}' exists; choose an empty folder or allow overwriting "
                               f"(--overwrite).")
     return output_dir
+
+
+_STAGING_PREFIX = ".urban_ground_audit_"
+_STALE_S = 24 * 3600  # a staging folder this old is left by a run that was killed, not a live one
+
+
+def _remove_stale_staging(output_dir):
+    """Remove staging folders left by audits that were killed (a crash of QGIS, kill -9)."""
+    import time
+
+    for name in os.listdir(output_dir):
+        path = os.path.join(output_dir, name)
+        if name.startswith(_STAGING_PREFIX) and os.path.isdir(path):
+            with contextlib.suppress(OSError):
+                if time.time() - os.path.getmtime(path) > _STALE_S:
+                    shutil.rmtree(path)
+                    log.info("removed %s, left by an audit that did not finish", path)
 
 
 class _Stages:
@@ -167,7 +185,7 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         raise InputError("No input scan given.")
     output_dir = _check_output_dir(output_dir, inputs + ([reference] if reference else []), overwrite)
     stages = _Stages(progress, on_stage, skip=() if export_pdf else ("pdf",), per_stage=progress_per_stage)
-    staging = tempfile.mkdtemp(prefix=".urban_ground_audit_", dir=output_dir)
+    staging = tempfile.mkdtemp(prefix=_STAGING_PREFIX, dir=output_dir)
     paths = {k: os.path.join(staging, v) for k, v in AUDIT_OUTPUTS.items()}
     if not export_pdf:
         del paths["pdf"]

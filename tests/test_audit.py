@@ -280,3 +280,17 @@ def test_audit_runs_as_a_step_of_a_model(qgis_app, small_scene, tmp_path):
     processing.run(model, {"scan": paths["scene"], "trajectory": paths["trajectory"]})
     assert os.path.isfile(tmp_path / "model" / "report.html")
     assert os.path.isfile(tmp_path / "model" / "accessibility.gpkg")
+
+
+def test_staging_left_by_a_killed_run_is_removed_only_when_stale(tmp_path):
+    from urban_ground.core.audit import _check_output_dir
+
+    out = tmp_path / "out"
+    old, fresh = out / ".urban_ground_audit_old", out / ".urban_ground_audit_fresh"
+    for d in (old, fresh):
+        d.mkdir(parents=True)
+        (d / "classified.laz").write_bytes(b"partial")
+    two_days = 2 * 24 * 3600
+    os.utime(old, (os.path.getatime(old) - two_days, os.path.getmtime(old) - two_days))
+    _check_output_dir(out, [], overwrite=False)
+    assert not old.exists() and fresh.exists()  # a live run's staging is never touched
