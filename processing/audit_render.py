@@ -10,7 +10,7 @@ from qgis.core import (QgsFeature, QgsField, QgsFields, QgsLayoutExporter, QgsLa
                        QgsLayoutFrame, QgsLayoutMultiFrame, QgsLayoutPoint, QgsLayoutSize, QgsMapRendererCustomPainterJob,
                        QgsFillSymbol, QgsMapSettings, QgsPalettedRasterRenderer, QgsPrintLayout, QgsSingleSymbolRenderer, QgsProject, QgsRasterLayer, QgsRectangle, QgsUnitTypes,
                        QgsVectorLayer)
-from qgis.PyQt.QtCore import QBuffer, QByteArray, QIODevice, QSize, QVariant
+from qgis.PyQt.QtCore import QBuffer, QByteArray, QIODevice, QSize, Qt, QVariant
 from qgis.PyQt.QtGui import QColor, QFont, QImage, QPainter
 
 from .extract_accessibility import STYLE_DIR
@@ -138,6 +138,8 @@ def _label(layout, text, x, y, w, h, size=10, bold=False):
     font = QFont("DejaVu Sans", size)
     font.setBold(bold)
     label.setFont(font)
+    label.setHAlign(Qt.AlignmentFlag.AlignLeft)
+    label.setVAlign(Qt.AlignmentFlag.AlignTop)
     layout.addLayoutItem(label)
     label.attemptMove(QgsLayoutPoint(x, y, QgsUnitTypes.LayoutUnit.LayoutMillimeters))
     label.attemptResize(QgsLayoutSize(w, h, QgsUnitTypes.LayoutUnit.LayoutMillimeters))
