@@ -168,8 +168,9 @@ def _point(text, what):
 
 
 def _cmd_route(args):
+    from .core.features import write_layers
     from .core.io import check_output_path
-    from .core.io.vector import read_gpkg, write_gpkg
+    from .core.io.vector import read_gpkg
     from .core.network import ROUTE_LAYERS, Profile, accessible_route
 
     check_output_path(args.output, inputs=[args.layers], overwrite=True)
@@ -178,7 +179,7 @@ def _cmd_route(args):
                             max_slope_pct=args.max_slope_pct, steps_allowed=args.steps_allowed)
     layers, crs_wkt = read_gpkg(args.layers)
     out = accessible_route(layers, start, end, profile, cell_m=args.cell_m)
-    write_gpkg(args.output, {k: [(r["geometry"], r) for r in out[k]] for k in ROUTE_LAYERS}, ROUTE_LAYERS, crs_wkt)
+    write_layers(args.output, out, crs_wkt, schema=ROUTE_LAYERS)
     res = out["result"]
     if res["found"]:
         print(f"Route for {profile.name}: {res['length_m']:.1f} m")

@@ -173,12 +173,11 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
     """
     from . import report as rpt
     from .classify import classify_file
-    from .features import LAYERS, extract_cloud_file
-    from .io.vector import write_gpkg
-    from .network import ROUTE_LAYERS, Profile, build_network, unreachable
+    from .features import LAYERS, extract_cloud, load_standard, write_layers
     from .features.osm import export_osm
     from .io import read_cloud
     from .io.raster import class_grid, write_class_geotiff
+    from .network import ROUTE_LAYERS, Profile, build_network, unreachable
 
     inputs = [os.fspath(p) for p in inputs]
     if not inputs:
@@ -215,7 +214,10 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
             shutil.rmtree(tile_dir)
 
         stages.begin("extract")
-        layers, std, crs_wkt = extract_cloud_file(paths["classified"], standard, progress=stages.part(0, 0.7))
+        std = load_standard(standard)  # a bad profile is reported before the cloud is read
+        cloud = read_cloud(paths["classified"])  # read once: the layers and the class raster
+        crs_wkt = cloud.crs_wkt
+        layers, _ = extract_cloud(cloud, std, progress=stages.part(0, 0.7))
         # the places a wheelchair user (the standard's limits) cannot reach from the street
         profile = Profile.wheelchair(std)
         try:
@@ -224,10 +226,8 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
             layers["unreachable"] = []
             messages.append(f"pedestrian network: {exc}")
         stages(0.8)
-        write_gpkg(paths["gpkg"], {k: [(r["geometry"], r) for r in v] for k, v in layers.items()},
-                   dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]), crs_wkt)
+        write_layers(paths["gpkg"], layers, crs_wkt, schema=dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]))
         export_osm(layers, crs_wkt, paths["osm"])
-        cloud = read_cloud(paths["classified"])
         cls = np.asarray(cloud.las.classification)
         xy = cloud.absolute_xyz()[:, :2]
         write_class_geotiff(paths["classes"], xy, cls, crs_wkt, cell_m=_CLASS_CELL_M)

@@ -144,7 +144,7 @@ class PedestrianNetwork:
 
 
 def _surface_value(rec, layer):
-    """(half-width cap, slope %, steps) a cell on this feature carries."""
+    """(running slope %, step count) a cell on this feature carries."""
     slope = 0.0
     steps = 0
     if layer in ("sidewalks", "ramps"):
@@ -180,24 +180,26 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
     corners = np.vstack([bounds[:, :2], bounds[:, 2:]])
     grid = Grid(corners, cell_m, pad=2)
     fine = Grid(corners, clearance_cell_m, pad=4)
-    # the feature on every cell (the first of SURFACES wins: burnt last) and its surface
     geoms = [rec["geometry"] for _, _, rec in feats]
-    burnt = rasterize(geoms[::-1], grid)
-    feature = np.where(burnt >= 0, len(feats) - 1 - burnt, -1).astype(np.int32)
     layer_code = np.array([SURFACES.index(layer) for layer, _, _ in feats], dtype=np.int16)
-    surface = np.where(feature >= 0, layer_code[np.clip(feature, 0, None)], -1).astype(np.int16)
+    road_code = SURFACES.index("roads")
+
+    def on_cells(g):
+        """Feature index and surface code of every cell of grid *g* (-1: none); the first
+        of SURFACES wins (it is burnt last)."""
+        burnt = rasterize(geoms[::-1], g)
+        feature_ = np.where(burnt >= 0, len(feats) - 1 - burnt, -1).astype(np.int32)
+        return feature_, np.where(feature_ >= 0, layer_code[np.clip(feature_, 0, None)], -1).astype(np.int16)
+
+    feature, surface = on_cells(grid)
     ii, jj = np.meshgrid(np.arange(grid.shape[0]), np.arange(grid.shape[1]), indexing="ij")
     centres = grid.centres(ii.ravel(), jj.ravel())
-    # the kind of ground on a finer raster, for the clearance: 0 nothing, 1 road, 2 pedestrian
-    road_code = SURFACES.index("roads")
-    fine_feature = rasterize(geoms[::-1], fine)
-    fine_kind = np.where(fine_feature < 0, 0, np.where(layer_code[len(feats) - 1 - np.clip(fine_feature, 0, None)]
-                                                       == road_code, 1, 2)).astype(np.int8)
-    # clearance: distance to the nearest ground of another kind (fine raster), in metres
-    clear_ped = ndimage.distance_transform_edt(fine_kind == 2) * clearance_cell_m
-    clear_road = ndimage.distance_transform_edt(fine_kind >= 1) * clearance_cell_m
+    # clearance: distance to the nearest ground of another kind, on a finer raster, in metres
+    _, fine_surface = on_cells(fine)
+    clear_ped = ndimage.distance_transform_edt((fine_surface >= 0) & (fine_surface != road_code)) * clearance_cell_m
+    clear_road = ndimage.distance_transform_edt(fine_surface >= 0) * clearance_cell_m
     fidx = fine.index(centres)
-    is_road = surface.ravel() == SURFACES.index("roads")
+    is_road = surface.ravel() == road_code
     clearance = np.where(is_road, clear_road[fidx[:, 0], fidx[:, 1]], clear_ped[fidx[:, 0], fidx[:, 1]])
 
     slope = np.zeros(len(feats))

@@ -16,7 +16,7 @@ import numpy as np
 from . import classes as C
 from .features.schema import CODED_VALUES
 
-__all__ = ["audit_summary", "build_report", "draw_map", "histogram_png", "REPORT_SECTIONS"]
+__all__ = ["audit_summary", "build_report", "class_count_names", "draw_map", "histogram_png", "REPORT_SECTIONS"]
 
 #: id -> heading of every section, in order (tests and the PDF read them)
 REPORT_SECTIONS = {
@@ -142,17 +142,16 @@ def draw_map(grid, x0, y1, cell_m, layers, title=""):
     for rec in layers.get("curbs", []):
         xs, ys = rec["geometry"].xy
         ax.plot(xs, ys, color=colours.get(rec.get("kerb"), "k"), linewidth=2)
-    for name, colour in (("stairs", "#1f3b99"), ("ramps", "#1b7a2e")):
+    def outlines(name):
         for rec in layers.get(name, []):
-            geom = rec["geometry"]
-            for part in getattr(geom, "geoms", [geom]):
-                xs, ys = part.exterior.xy
-                ax.plot(xs, ys, color=colour, linewidth=1.5)
-    for rec in layers.get("unreachable", []):
-        geom = rec["geometry"]
-        for part in getattr(geom, "geoms", [geom]):
-            xs, ys = part.exterior.xy
-            ax.fill(xs, ys, facecolor="none", edgecolor="#b10026", hatch="///", linewidth=0.8)
+            for part in getattr(rec["geometry"], "geoms", [rec["geometry"]]):
+                yield part.exterior.xy
+
+    for name, colour in (("stairs", "#1f3b99"), ("ramps", "#1b7a2e")):
+        for xs, ys in outlines(name):
+            ax.plot(xs, ys, color=colour, linewidth=1.5)
+    for xs, ys in outlines("unreachable"):
+        ax.fill(xs, ys, facecolor="none", edgecolor="#b10026", hatch="///", linewidth=0.8)
     pts = [r["geometry"] for r in layers.get("barriers", [])]
     if pts:
         ax.scatter([p.x for p in pts], [p.y for p in pts], marker="^", s=60, color="#e31a1c",
@@ -323,6 +322,3 @@ def class_count_names(classification):
     """{class name: count} of a classification array, in the order of the reports."""
     counts = np.bincount(np.asarray(classification).astype(np.int64), minlength=256)
     return {name: int(counts[code]) for code, name in C.CLASS_NAMES.items()}
-
-
-__all__ += ["class_count_names"]

@@ -1,19 +1,15 @@
 """urbanground:accessibleroute: the route a user profile can take, or what blocks it."""
-from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessing,
+from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingOutputNumber, QgsProcessingOutputString,
                        QgsProcessingParameterBoolean, QgsProcessingParameterDefinition, QgsProcessingParameterEnum,
                        QgsProcessingParameterFeatureSink, QgsProcessingParameterFile, QgsProcessingParameterNumber,
-                       QgsProcessingParameterPoint, QgsProcessingOutputNumber, QgsProcessingOutputString, QgsWkbTypes)
+                       QgsProcessingParameterPoint)
 
 from .base import UrbanGroundAlgorithm, core_call
+from .sinks import SINK_TYPES, WKB_TYPES, sink_records
 
 __all__ = ["AccessibleRouteAlgorithm"]
 
 _PROFILES = ("wheelchair", "walking", "custom")
-_WKB = {"LineString": QgsWkbTypes.Type.LineString, "Polygon": QgsWkbTypes.Type.MultiPolygon,
-        "Point": QgsWkbTypes.Type.Point}
-_SINK_TYPE = {"LineString": QgsProcessing.SourceType.TypeVectorLine,
-              "Polygon": QgsProcessing.SourceType.TypeVectorPolygon,
-              "Point": QgsProcessing.SourceType.TypeVectorPoint}
 
 
 class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
@@ -79,7 +75,7 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(cell)
         for key, label, gtype in (("ROUTE", "Route", "LineString"), ("BLOCKING", "Barriers on the route", "Point"),
                                   ("UNREACHABLE", "Places unreachable from the street", "Polygon")):
-            self.addParameter(QgsProcessingParameterFeatureSink(key, self.tr(label), type=_SINK_TYPE[gtype]))
+            self.addParameter(QgsProcessingParameterFeatureSink(key, self.tr(label), type=SINK_TYPES[gtype]))
         self.addOutput(QgsProcessingOutputNumber("FOUND", self.tr("1 when the profile can take the route")))
         self.addOutput(QgsProcessingOutputNumber("LENGTH_M", self.tr("Route length (m)")))
         self.addOutput(QgsProcessingOutputString("MESSAGE", self.tr("What blocks the route")))
@@ -87,7 +83,6 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..core.io.vector import read_gpkg
         from ..core.network import ROUTE_LAYERS, Profile, accessible_route
-        from .sinks import sink_records
 
         path = self.parameterAsFile(parameters, self.LAYERS, context)
         layers, crs_wkt = core_call(read_gpkg, path)
@@ -111,7 +106,7 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         results = {}
         for key, layer in (("ROUTE", "route"), ("BLOCKING", "blocking"), ("UNREACHABLE", "unreachable")):
             gtype, fields = ROUTE_LAYERS[layer]
-            results[key] = sink_records(self, parameters, key, context, fields, _WKB[gtype], crs,
+            results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs,
                                                out[layer], gtype)
         res = out["result"]
         if res["found"]:

@@ -4,34 +4,24 @@ import os
 from qgis.core import (QgsApplication, QgsProcessingMultiStepFeedback,
                        QgsProcessingOutputFile, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
                        QgsProcessingParameterEnum, QgsProcessingParameterFile,
-                       QgsProcessingParameterFolderDestination, QgsVectorLayer)
+                       QgsProcessingParameterFolderDestination)
 
 from .base import UrbanGroundAlgorithm, core_call, progress_callback
 
 __all__ = ["AuditAlgorithm", "load_audit_layers"]
 
-#: layers loaded into the project, top of the group first
-_LOAD_ORDER = ("barriers", "curbs", "unreachable", "stairs", "steps", "ramps", "sidewalks", "roads")
-
-
 def load_audit_layers(project, paths, group_name):
     """Add the audit's layers to *project* in a new group *group_name* (top of the tree),
-    with the plugin's styles; returns the group."""
-    from .audit_render import class_raster_layer, style_layer
+    with the plugin's styles, the top of the drawing order first and classes.tif last;
+    returns the group."""
+    from .layer_styles import audit_layers
 
-    root = project.layerTreeRoot()
-    group = root.insertGroup(0, group_name)
-    for name in _LOAD_ORDER:
-        layer = QgsVectorLayer(f"{paths['gpkg']}|layername={name}", name, "ogr")
-        if not layer.isValid():
-            continue
-        style_layer(layer, name)
+    group = project.layerTreeRoot().insertGroup(0, group_name)
+    layers = audit_layers(paths)
+    raster = layers.pop("classes", None)
+    for layer in list(reversed(list(layers.values()))) + ([raster] if raster is not None else []):
         project.addMapLayer(layer, False)
         group.addLayer(layer)
-    raster = class_raster_layer(paths["classes"])
-    if raster is not None:
-        project.addMapLayer(raster, False)
-        group.addLayer(raster)
     return group
 
 

@@ -3,50 +3,21 @@
 Both run inside the algorithm's thread on layers made there (never the user's project):
 a private QgsProject holds the outputs with the plugin's styles.
 """
-import os
-
-from qgis.core import (QgsFeature, QgsField, QgsFields, QgsLayoutExporter, QgsLayoutItemAttributeTable, QgsLayoutItemLabel, QgsLegendStyle,
-                       QgsLayoutItemLegend, QgsLayoutItemMap, QgsLayoutItemPage, QgsLayoutItemScaleBar,
-                       QgsLayoutFrame, QgsLayoutMultiFrame, QgsLayoutPoint, QgsLayoutSize, QgsMapRendererCustomPainterJob,
-                       QgsFillSymbol, QgsMapSettings, QgsPalettedRasterRenderer, QgsPrintLayout, QgsSingleSymbolRenderer, QgsProject, QgsRasterLayer, QgsRectangle, QgsUnitTypes,
-                       QgsVectorLayer)
+from qgis.core import (QgsFeature, QgsField, QgsFields, QgsLayoutExporter, QgsLayoutFrame,
+                       QgsLayoutItemAttributeTable, QgsLayoutItemLabel, QgsLayoutItemLegend, QgsLayoutItemMap,
+                       QgsLayoutItemPage, QgsLayoutItemScaleBar, QgsLayoutMultiFrame, QgsLayoutPoint, QgsLayoutSize,
+                       QgsLegendStyle, QgsMapRendererCustomPainterJob, QgsMapSettings, QgsPrintLayout, QgsProject,
+                       QgsRectangle, QgsUnitTypes, QgsVectorLayer)
 from qgis.PyQt.QtCore import QBuffer, QByteArray, QIODevice, QSize, Qt, QVariant
 from qgis.PyQt.QtGui import QColor, QFont, QImage, QPainter
 
-from .extract_accessibility import STYLE_DIR
+from .layer_styles import VECTOR_ORDER as _VECTOR_ORDER
+from .layer_styles import audit_layers
 
 __all__ = ["AuditLayers", "render_maps", "export_pdf", "MAP_CAPTIONS"]
 
-#: layer drawing order, bottom first
-_VECTOR_ORDER = ("roads", "sidewalks", "ramps", "steps", "stairs", "unreachable", "curbs", "barriers")
 MAP_CAPTIONS = ("Barriers over the classified points (rendered by QGIS)",
                 "Accessibility layers over the classified points (rendered by QGIS)")
-
-
-def class_raster_layer(path, name="classes"):
-    """classes.tif as a layer drawn with the class colours and named classes (None if unreadable)."""
-    from ..core.classes import CLASS_NAMES
-    from ..core.io.raster import CLASS_COLOURS
-
-    layer = QgsRasterLayer(path, name)
-    if not layer.isValid():
-        return None
-    classes = [QgsPalettedRasterRenderer.Class(code, QColor(*CLASS_COLOURS[code]), CLASS_NAMES[code])
-               for code in CLASS_NAMES if code in CLASS_COLOURS]
-    layer.setRenderer(QgsPalettedRasterRenderer(layer.dataProvider(), 1, classes))
-    return layer
-
-
-def style_layer(layer, name):
-    """The plugin's style of layer *name*: its QML, or for 'unreachable' a red hatch."""
-    style = os.path.join(STYLE_DIR, f"{name}.qml")
-    if os.path.isfile(style):
-        layer.loadNamedStyle(style)
-    elif name == "unreachable":
-        symbol = QgsFillSymbol.createSimple({"style": "b_diagonal", "color": "177,0,38,255",
-                                             "outline_color": "177,0,38,255", "outline_width": "0.5"})
-        layer.setRenderer(QgsSingleSymbolRenderer(symbol))
-    layer.triggerRepaint()
 
 
 class AuditLayers:
@@ -54,16 +25,7 @@ class AuditLayers:
 
     def __init__(self, paths):
         self.project = QgsProject()
-        self.layers = {}
-        raster = class_raster_layer(paths["classes"])
-        if raster is not None:
-            self.layers["classes"] = raster
-        for name in _VECTOR_ORDER:
-            layer = QgsVectorLayer(f"{paths['gpkg']}|layername={name}", name, "ogr")
-            if not layer.isValid():
-                continue
-            style_layer(layer, name)
-            self.layers[name] = layer
+        self.layers = audit_layers(paths)
         self.project.addMapLayers(list(self.layers.values()))
         if "classes" in self.layers:
             self.project.setCrs(self.layers["classes"].crs())

@@ -1,22 +1,14 @@
 """urbanground:extractaccessibility: the accessibility layers of a classified cloud."""
-import os
-
-from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessing, QgsProcessingException,
+from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingException,
                        QgsProcessingLayerPostProcessorInterface, QgsProcessingParameterEnum,
                        QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
-                       QgsProcessingParameterFileDestination, QgsWkbTypes)
+                       QgsProcessingParameterFileDestination)
 
 from .base import UrbanGroundAlgorithm, core_call, progress_callback
-from .sinks import add_records, qgis_fields
+from .layer_styles import STYLE_DIR, style_layer
+from .sinks import SINK_TYPES, WKB_TYPES, add_records, qgis_fields
 
 __all__ = ["ExtractAccessibilityAlgorithm", "STYLE_DIR", "layer_fields_qgis", "write_layer"]
-
-STYLE_DIR = os.path.join(os.path.dirname(__file__), "styles")
-_WKB = {"LineString": QgsWkbTypes.Type.LineString, "Polygon": QgsWkbTypes.Type.MultiPolygon,
-        "Point": QgsWkbTypes.Type.Point}
-_SINK_TYPE = {"LineString": QgsProcessing.SourceType.TypeVectorLine,
-              "Polygon": QgsProcessing.SourceType.TypeVectorPolygon,
-              "Point": QgsProcessing.SourceType.TypeVectorPoint}
 
 
 def layer_fields_qgis(layer):
@@ -41,10 +33,8 @@ class _Styler(QgsProcessingLayerPostProcessorInterface):
         self.layer_name = layer_name
 
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802
-        path = os.path.join(STYLE_DIR, f"{self.layer_name}.qml")
-        if layer is not None and os.path.isfile(path):
-            layer.loadNamedStyle(path)
-            layer.triggerRepaint()
+        if layer is not None:
+            style_layer(layer, self.layer_name)
 
 
 class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
@@ -94,7 +84,7 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
             fileFilter="JSON (*.json)"))
         for layer, (gtype, _) in LAYERS.items():
             self.addParameter(QgsProcessingParameterFeatureSink(
-                layer.upper(), self.tr(layer.capitalize()), type=_SINK_TYPE[gtype], optional=True,
+                layer.upper(), self.tr(layer.capitalize()), type=SINK_TYPES[gtype], optional=True,
                 createByDefault=True))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT_GPKG, self.tr("All layers in one GeoPackage"), fileFilter="GeoPackage (*.gpkg)",
@@ -116,7 +106,7 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
             if feedback.isCanceled():
                 raise QgsProcessingException(self.tr("Cancelled."))
             fields = layer_fields_qgis(layer)
-            sink, dest = self.parameterAsSink(parameters, layer.upper(), context, fields, _WKB[gtype], crs)
+            sink, dest = self.parameterAsSink(parameters, layer.upper(), context, fields, WKB_TYPES[gtype], crs)
             if sink is None:
                 continue
             write_layer(sink, layer, layers.get(layer, []), fields)

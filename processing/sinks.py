@@ -1,8 +1,17 @@
 """Feature sinks from core records (shapely geometry + attributes) and schema fields."""
-from qgis.core import QgsFeature, QgsFeatureSink, QgsField, QgsFields, QgsGeometry, QgsProcessingException
+from qgis.core import (QgsFeature, QgsFeatureSink, QgsField, QgsFields, QgsGeometry, QgsProcessing,
+                       QgsProcessingException, QgsWkbTypes)
 from qgis.PyQt.QtCore import QVariant
 
-__all__ = ["qgis_fields", "add_records", "sink_records"]
+__all__ = ["WKB_TYPES", "SINK_TYPES", "qgis_fields", "add_records", "sink_records"]
+
+#: schema geometry type -> the WKB type of its sink (polygon layers hold MultiPolygons)
+WKB_TYPES = {"LineString": QgsWkbTypes.Type.LineString, "Polygon": QgsWkbTypes.Type.MultiPolygon,
+             "Point": QgsWkbTypes.Type.Point}
+#: schema geometry type -> the sink parameter's layer type
+SINK_TYPES = {"LineString": QgsProcessing.SourceType.TypeVectorLine,
+              "Polygon": QgsProcessing.SourceType.TypeVectorPolygon,
+              "Point": QgsProcessing.SourceType.TypeVectorPoint}
 
 _QTYPE = {"int": QVariant.Int, "float": QVariant.Double, "str": QVariant.String}
 

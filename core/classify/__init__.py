@@ -236,9 +236,7 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     code_r = np.array([_CODE.get(c, C.OTHER) for c in final], dtype=np.uint8)
     cls = np.where(labels >= 0, code_r[np.maximum(labels, 0)], 0).astype(np.uint8)
     cls = _assign_fragments(cls, nb.index, nb.distance, params.fragment_max_distance_m)
-    if params.curb_profiles:
-        from . import curbs
-
+    if params.curb_profiles:  # (curbs was imported with the frame above)
         # where the scan is sparse the face is placed less precisely: the band widens to the
         # local point spacing
         band = np.maximum(params.curb_face_band_m, spacing) if params.adapt_to_density else params.curb_face_band_m
@@ -293,7 +291,7 @@ def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     area = np.bincount(comp, weights=np.where(member, feat["area_m2"], 0.0), minlength=comp.max() + 1)
     has_walk = np.bincount(comp, weights=(member & (final == "sidewalk")).astype(float), minlength=comp.max() + 1) > 0
     ok_height = np.ones(n, dtype=bool)
-    road = np.isin(final, ("road",))
+    road = final == "road"
     if frame is not None and road.any():
         from . import curbs
 

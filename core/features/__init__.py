@@ -99,6 +99,20 @@ def to_crs_frame(layers, origin):
     return moved
 
 
+def extract_cloud(cloud, standard="iso21542", progress=None):
+    """Extract every layer of a classified PointCloud (as read by ``io.read_cloud``);
+    *standard*: an id, a path or a Standard.
+
+    Returns (layers in the CRS frame, the Standard).
+    """
+    std = load_standard(standard)
+    if cloud.crs_is_geographic:
+        raise InputError(f"Input '{cloud.path}' is in a geographic CRS (degrees); measurements need metres: "
+                         f"reproject it to a projected CRS first.")
+    cls = np.asarray(cloud.las.classification)
+    return to_crs_frame(extract_features(cloud.xyz, cls, std, progress), cloud.origin), std
+
+
 def extract_cloud_file(classified_path, standard="iso21542", progress=None):
     """Read a classified LAS/LAZ and extract every layer.
 
@@ -106,21 +120,19 @@ def extract_cloud_file(classified_path, standard="iso21542", progress=None):
     """
     from ..io import read_cloud
 
-    std = load_standard(standard)
+    std = load_standard(standard)  # a bad profile is reported before the cloud is read
     cloud = read_cloud(classified_path)
-    if cloud.crs_is_geographic:
-        raise InputError(f"Input '{classified_path}' is in a geographic CRS (degrees); measurements need metres: "
-                         f"reproject it to a projected CRS first.")
-    cls = np.asarray(cloud.las.classification)
-    layers = to_crs_frame(extract_features(cloud.xyz, cls, std, progress), cloud.origin)
+    layers, _ = extract_cloud(cloud, std, progress)
     return layers, std, cloud.crs_wkt
 
 
-def write_layers(path, layers, crs_wkt=None, overwrite=True):
-    """Write every layer of :data:`LAYERS` (empty ones too) to a GeoPackage, atomically."""
+def write_layers(path, layers, crs_wkt=None, overwrite=True, schema=None):
+    """Write every layer of *schema* (default :data:`LAYERS`; empty ones too) to a
+    GeoPackage, atomically. *layers*: layer -> records with a ``geometry``."""
     from ..io.vector import write_gpkg
 
-    write_gpkg(path, {k: [(r["geometry"], r) for r in v] for k, v in layers.items()}, LAYERS, crs_wkt,
+    schema = LAYERS if schema is None else schema
+    write_gpkg(path, {k: [(r["geometry"], r) for r in layers.get(k, [])] for k in schema}, schema, crs_wkt,
                overwrite=overwrite)
 
 
@@ -139,4 +151,4 @@ def extract_file(classified_path, output_path, standard="iso21542", progress=Non
     return layers, std, crs_wkt
 
 
-__all__ += ["to_crs_frame", "extract_cloud_file", "write_layers"]
+__all__ += ["to_crs_frame", "extract_cloud", "extract_cloud_file", "write_layers"]

@@ -61,6 +61,18 @@ class Grid:
         return out.reshape(self.shape)
 
 
+def _mem_raster(grid, data_type, shape):
+    """A one-band in-memory GDAL raster of *shape* (nx, ny) cells from *grid*'s origin:
+    columns along x, row 0 at the top (largest y), as GDAL wants; arrays go in as
+    ``a.T[::-1]`` and come out as ``b[::-1].T``."""
+    from osgeo import gdal
+
+    nx_, ny_ = shape
+    ds = gdal.GetDriverByName("MEM").Create("", nx_, ny_, 1, data_type)
+    ds.SetGeoTransform((grid.origin[0], grid.cell, 0.0, grid.origin[1] + ny_ * grid.cell, 0.0, -grid.cell))
+    return ds
+
+
 def polygonize(mask, grid, simplify=True):
     """Outline of the True cells of *mask* as a shapely (Multi)Polygon in the grid's frame.
 
@@ -73,12 +85,9 @@ def polygonize(mask, grid, simplify=True):
     from osgeo import gdal, ogr
 
     gdal.UseExceptions()
-    h, w = mask.shape
     # raster rows run along j (y), columns along i (x); row 0 at the top (largest y)
     band_data = np.ascontiguousarray(mask.T[::-1].astype(np.uint8))
-    ds = gdal.GetDriverByName("MEM").Create("", h, w, 1, gdal.GDT_Byte)
-    top = grid.origin[1] + w * grid.cell
-    ds.SetGeoTransform((grid.origin[0], grid.cell, 0.0, top, 0.0, -grid.cell))
+    ds = _mem_raster(grid, gdal.GDT_Byte, mask.shape)
     band = ds.GetRasterBand(1)
     band.WriteArray(band_data)
     vds = ogr.GetDriverByName("Memory").CreateDataSource("")
@@ -133,10 +142,7 @@ def rasterize(geometries, grid, all_touched=False):
     from osgeo import gdal, ogr
 
     gdal.UseExceptions()
-    nx_, ny_ = grid.shape
-    ds = gdal.GetDriverByName("MEM").Create("", nx_, ny_, 1, gdal.GDT_Int32)
-    top = grid.origin[1] + ny_ * grid.cell
-    ds.SetGeoTransform((grid.origin[0], grid.cell, 0.0, top, 0.0, -grid.cell))
+    ds = _mem_raster(grid, gdal.GDT_Int32, grid.shape)
     band = ds.GetRasterBand(1)
     band.Fill(-1)
     vds = ogr.GetDriverByName("Memory").CreateDataSource("")

@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import classes as C
 from ..errors import DependencyError
-from .atomic import atomic_output
+from .atomic import atomic_output, check_output_path
 
 __all__ = ["CLASS_COLOURS", "class_grid", "write_class_geotiff"]
 
@@ -58,8 +58,6 @@ def write_class_geotiff(path, xy, classification, crs_wkt=None, cell_m=0.2, over
         from osgeo import gdal, osr
     except ImportError as exc:  # pragma: no cover - python3-gdal comes with QGIS
         raise DependencyError("GDAL's Python bindings (osgeo) are missing; install python3-gdal.") from exc
-    from .atomic import check_output_path
-
     gdal.UseExceptions()
     check_output_path(path, overwrite=overwrite)
     grid, x0, y1 = class_grid(xy, classification, cell_m)
