@@ -97,3 +97,33 @@ def grid_levels(zgrid, tolerance_m, mask=None):
     ids, inv = np.unique(comp[mask.ravel()], return_inverse=True)
     labels[mask.ravel()] = inv
     return labels.reshape(zgrid.shape), len(ids)
+
+
+def spatial_order(xy, cell_m=1.0):
+    """Permutation that sorts points along a Z-order (Morton) curve of *cell_m* cells.
+
+    Points near each other in the plane end up near each other in memory, so the
+    neighbour gathers of every later step (``xyz[index]``) read few cache lines. O(N log N).
+
+    Parameters
+    ----------
+    xy : ndarray (N, 2)
+
+    Returns
+    -------
+    order : ndarray (N,) int64
+    """
+    xy = np.asarray(xy, dtype=np.float64)
+    if len(xy) == 0:
+        return np.zeros(0, dtype=np.int64)
+    cells = np.floor((xy - xy.min(axis=0)) / cell_m)
+    cells = np.clip(cells, 0, 2 ** 31 - 1).astype(np.uint64)
+
+    def spread(v):  # the bits of v (< 2^32) moved to the even bit positions
+        for shift, mask in ((16, 0x0000FFFF0000FFFF), (8, 0x00FF00FF00FF00FF), (4, 0x0F0F0F0F0F0F0F0F),
+                            (2, 0x3333333333333333), (1, 0x5555555555555555)):
+            v = (v | (v << np.uint64(shift))) & np.uint64(mask)
+        return v
+
+    code = spread(cells[:, 0]) | (spread(cells[:, 1]) << np.uint64(1))
+    return np.argsort(code, kind="stable")

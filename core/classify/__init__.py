@@ -99,6 +99,9 @@ def _check_cloud(xyz):
 def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     """Classify a street cloud.
 
+    The points are processed in Z-order (geometry.spatial_order, for memory locality)
+    and the results returned in the input's order.
+
     Parameters
     ----------
     xyz : ndarray (N, 3) float64
@@ -114,12 +117,26 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     -------
     ClassificationResult
     """
-    from . import geometric, refine, segmentation as seg, topology
-    from .normals import knn, pca_normals
+    from ..geometry import spatial_order
 
     params = (params or ClassifierParams()).validate()
     xyz = np.asarray(xyz, dtype=np.float64)
     _check_cloud(xyz)
+    order = spatial_order(xyz[:, :2])
+    res = _classify_ordered(xyz[order], trajectory_xyz, params, progress)
+    for name in ("classification", "region"):
+        arr = getattr(res, name)
+        back = np.empty_like(arr)
+        back[order] = arr
+        setattr(res, name, back)
+    return res
+
+
+def _classify_ordered(xyz, trajectory_xyz, params, progress):
+    """classify_points on points already in Z-order."""
+    from . import geometric, refine, segmentation as seg, topology
+    from .normals import knn, pca_normals
+
     messages = []
     st = _Stages(progress)
 

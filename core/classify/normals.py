@@ -61,12 +61,16 @@ def knn(xyz, k, tree=None, chunk=500_000, progress=None):
     return Neighbourhood(tree=tree, index=index, distance=distance)
 
 
-def pca_normals(xyz, index, chunk=200_000, weights=None):
-    """PCA normal and residual of every point from its neighbours.
+def pca_normals(xyz, index, chunk=20_000, weights=None):
+    """PCA normal and residual of every point from its neighbours (Sec. 3.1.1).
 
     The normal is the eigenvector of the smallest eigenvalue of the neighbourhood's
     covariance; the residual ("normal variance" in the paper) is that eigenvalue over
     the sum of the three (0 for a perfect plane, 1/3 for an isotropic blob).
+
+    The covariance is accumulated in float32 from offsets to the point itself (so the
+    precision is that of the neighbourhood's size, not of the coordinates), six moments
+    per point, in chunks of *chunk* points on all cores. O(N k).
 
     Parameters
     ----------
@@ -81,26 +85,39 @@ def pca_normals(xyz, index, chunk=200_000, weights=None):
     normals : ndarray (N, 3) float32, unit, oriented with n_z >= 0
     residual : ndarray (N,) float32
     """
+    from ..parallel import map_chunks
+
+    xyz = np.asarray(xyz)
     n = len(xyz)
+    # float32 relative to the cloud's centre: 0.1 mm at 1 km, and the offsets below are
+    # taken between points metres apart, where float32 is exact to a micrometre
+    x32 = (xyz - xyz.mean(axis=0)).astype(np.float32)
     normals = np.empty((n, 3), dtype=np.float32)
     residual = np.empty(n, dtype=np.float32)
-    for start in range(0, n, chunk):
-        sl = slice(start, start + chunk)
-        nb = np.concatenate([np.arange(start, min(start + chunk, n))[:, None], index[sl]], axis=1)
-        pts = xyz[nb]                                   # (c, k+1, 3)
+    upper_i, upper_j = np.triu_indices(3)
+
+    def work(sl):
+        d = x32[index[sl]]                      # (c, k, 3) neighbours
+        d -= x32[sl][:, None, :]                # offsets to the point (its own offset is 0)
         if weights is None:
-            centred = pts - pts.mean(axis=1, keepdims=True)
-            cov = np.einsum("cki,ckj->cij", centred, centred) / nb.shape[1]
+            wsum = np.float32(index.shape[1] + 1)
+            s1 = d.sum(axis=1) / wsum
+            wd = d
         else:
-            w = np.concatenate([np.ones((len(nb), 1)), np.asarray(weights[sl], dtype=np.float64)], axis=1)
-            wsum = w.sum(axis=1, keepdims=True)
-            mean = np.einsum("ck,cki->ci", w, pts) / wsum
-            centred = pts - mean[:, None, :]
-            cov = np.einsum("ck,cki,ckj->cij", w, centred, centred) / wsum[:, :, None]
-        evals, evecs = np.linalg.eigh(cov)              # ascending eigenvalues
+            w = np.asarray(weights[sl], dtype=np.float32)
+            wsum = (1.0 + w.sum(axis=1, dtype=np.float32))[:, None]
+            wd = d * w[:, :, None]
+            s1 = wd.sum(axis=1) / wsum
+        cov = np.empty((len(d), 3, 3), dtype=np.float32)
+        for i, j in zip(upper_i, upper_j):
+            m = np.einsum("ck,ck->c", wd[:, :, i], d[:, :, j]) / np.squeeze(wsum)
+            cov[:, i, j] = cov[:, j, i] = m - s1[:, i] * s1[:, j]
+        evals, evecs = np.linalg.eigh(cov)      # ascending eigenvalues
         nrm = evecs[:, :, 0]
-        nrm *= np.where(nrm[:, 2:3] < 0, -1.0, 1.0)
+        nrm *= np.where(nrm[:, 2:3] < 0, -1.0, 1.0).astype(np.float32)
         normals[sl] = nrm
         total = evals.sum(axis=1)
-        residual[sl] = np.where(total > 0, evals[:, 0] / np.where(total > 0, total, 1.0), 0.0)
+        residual[sl] = np.where(total > 0, np.maximum(evals[:, 0], 0) / np.where(total > 0, total, 1.0), 0.0)
+
+    map_chunks(work, n, chunk)
     return normals, residual

@@ -58,9 +58,17 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     nz = np.maximum(np.abs(normals[:, 2]), 1e-3)
     g = -normals[:, :2] / nz[:, None] * np.sign(normals[:, 2:3] + 1e-12)
     # average the gradient over walkable neighbours to beat the noise of single normals
-    nbw = walk[index] & (distance < radius_m)
-    gsum = (g[index] * nbw[..., None]).sum(axis=1) + g
-    g_mean = gsum / (nbw.sum(axis=1) + 1)[:, None]
+    from ..parallel import map_chunks
+
+    g32 = g.astype(np.float32)
+
+    def mean_gradient(sl):
+        nbr = index[sl]
+        nbw = walk[nbr] & (distance[sl] < radius_m)
+        gsum = np.einsum("ck,cki->ci", nbw.astype(np.float32), g32[nbr]) + g32[sl]
+        return gsum / (nbw.sum(axis=1) + 1)[:, None]
+
+    g_mean = np.concatenate(map_chunks(mean_gradient, len(cls), 50_000)).astype(np.float64)
     grade = street_grade(s[road], xyz[road, 2])(s)
     along = np.einsum("ij,ij->i", g_mean, tangent_xy) - grade
     across = tangent_xy[:, 0] * g_mean[:, 1] - tangent_xy[:, 1] * g_mean[:, 0]
@@ -71,16 +79,21 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     labels = np.where(cand, 0, -1).astype(np.int32)
     comp = connected_components_within(labels, index, distance, radius_m)
     out = np.zeros(len(cls), dtype=bool)
-    ids = np.unique(comp[comp >= 0])
-    if len(ids) == 0:
+    # one pass over the runs of 30 points or more: points sorted by run, cut at the run
+    # boundaries (a loop over the few candidate runs, never over points)
+    on = np.flatnonzero(comp >= 0)
+    if not len(on):
         return out
+    sizes = np.bincount(comp[on])
+    on = on[sizes[comp[on]] >= 30]
+    if not len(on):
+        return out
+    order = on[np.argsort(comp[on], kind="stable")]
+    cuts = np.flatnonzero(np.diff(comp[order])) + 1
     from scipy.spatial import cKDTree
 
     road_tree = cKDTree(xyz[road, :2])
-    for cid in ids:
-        pts = np.flatnonzero(comp == cid)
-        if len(pts) < 30:
-            continue
+    for pts in np.split(order, cuts):
         p = xyz[pts]
         direction = g_mean[pts].mean(axis=0)
         norm = np.linalg.norm(direction)

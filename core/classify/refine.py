@@ -1,4 +1,6 @@
 """Coplanar refinement (Alg. 4) and road-sidewalk refinement (Alg. 5), paper 3.1.4-3.1.5."""
+import itertools
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -88,30 +90,30 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
         return np.zeros(0, dtype=np.int32)
     if trajectory.shape[1] == 2:
         trajectory = np.column_stack([trajectory, np.full(len(trajectory), np.nan)])
-    # resample the trajectory densely so gaps between positions do not miss regions
-    seg = np.diff(trajectory, axis=0)
-    seglen = np.linalg.norm(seg[:, :2], axis=1)
-    samples = [trajectory[:1]]
-    for a, d, length in zip(trajectory[:-1], seg, seglen):
-        m = max(1, int(np.ceil(length / step_m)))
-        samples.append(a + d * (np.arange(1, m + 1) / m)[:, None])
-    t = np.concatenate(samples)
+    # resample the trajectory every *step_m* along its length: gaps between positions do
+    # not miss regions, and a trajectory logged every few centimetres does not make every
+    # point a hit of dozens of positions
+    seglen = np.linalg.norm(np.diff(trajectory[:, :2], axis=0), axis=1)
+    station = np.concatenate([[0.0], np.cumsum(seglen)])
+    at = np.unique(np.concatenate([np.arange(0.0, station[-1], step_m), [station[-1]]]))
+    t = np.column_stack([np.interp(at, station, trajectory[:, i]) for i in range(3)])
     tree = cKDTree(xyz[pts, :2])
     hits = tree.query_ball_point(t[:, :2], r=radius_m, workers=-1)
-    chosen = []
-    for pos, h in zip(t, hits):
-        if not h:
-            continue
-        h = pts[np.asarray(h, dtype=np.int64)]
-        z = xyz[h, 2]
-        keep = z < z.min() + low_band_m  # the lowest surface near the vehicle is the road
-        if np.isfinite(pos[2]):
-            keep &= z < pos[2] - min_depth_m
-        h = h[keep]
-        chosen.append(h)
-    if not chosen:
+    sizes = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
+    if sizes.sum() == 0:
         return np.zeros(0, dtype=np.int32)
-    return np.unique(labels[np.concatenate(chosen)])
+    h = pts[np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64, count=int(sizes.sum()))]
+    pos = np.repeat(np.arange(len(t)), sizes)  # the trajectory sample of each hit
+    z = xyz[h, 2]
+    lowest = np.full(len(t), np.inf)
+    np.minimum.at(lowest, pos, z)
+    keep = z < lowest[pos] + low_band_m  # the lowest surface near the vehicle is the road
+    below = np.isfinite(t[pos, 2])
+    keep &= ~below | (z < t[pos, 2] - min_depth_m)
+    chosen = h[keep]
+    if not len(chosen):
+        return np.zeros(0, dtype=np.int32)
+    return np.unique(labels[chosen])
 
 
 def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory, k=100, variance_threshold=0.0005,

@@ -58,35 +58,56 @@ def planar_segmentation(xyz, normals, residual, normal_threshold_rad=0.5, distan
     """
     n = len(xyz)
     labels = np.full(n, -1, dtype=np.int32)
-    cos_t = np.cos(normal_threshold_rad)
-    # pool of unassigned points, compacted as it shrinks
-    pool = np.arange(n)
+    cos_t = np.float32(np.cos(normal_threshold_rad))
     seedable = residual < seed_max_residual
     seed_order = np.argsort(residual, kind="stable")
     seed_order = seed_order[seedable[seed_order]]
     is_seed_candidate = np.zeros(n, dtype=bool)
     is_seed_candidate[seed_order] = True
-    p_pool, n_pool = xyz[pool], normals[pool].astype(np.float64)
-    cursor = 0
-    region = 0
+    # the pool of unassigned points as (3, P) float32 matrices of normals and positions:
+    # two matrix-vector products per seed. Positions are relative to the cloud's centre
+    # (float32: 0.1 mm at 1 km, far below distance_m). Assigned points get a zero normal,
+    # which no seed accepts (hence cos_t > 0); the pool is copied without them only once a
+    # quarter of it is dead (copying after every region was the loop's main cost).
+    cos_t = max(cos_t, np.float32(1e-6))
+    centre = xyz.mean(axis=0)
+    pool = np.arange(n)
+    nrm = np.ascontiguousarray(normals.T, dtype=np.float32)
+    pos = np.ascontiguousarray((xyz - centre).T, dtype=np.float32)
+    dead = 0
+    cursor = tries = region = 0
     n_candidates = len(seed_order)
     while cursor < n_candidates:
-        seed = seed_order[cursor]
-        cursor += 1
-        if not is_seed_candidate[seed]:
+        # the next seed still unassigned, looked up a window at a time (most candidates
+        # were taken by earlier regions: no Python step per point)
+        window = seed_order[cursor:cursor + 4096]
+        alive = is_seed_candidate[window]
+        if not alive.any():
+            cursor += len(window)
             continue
-        ns = normals[seed].astype(np.float64)
+        first = int(np.argmax(alive))
+        seed = window[first]
+        cursor += first + 1
+        tries += 1
+        ns = np.asarray(normals[seed], dtype=np.float32)
         # Sec. 3.1.1: R_i = {P : N_s ~ N_j and |R_s perp P_j| < d}
-        ok = (np.abs(n_pool @ ns) >= cos_t) & (np.abs((p_pool - xyz[seed]) @ ns) < distance_m)
+        ok = np.abs(ns @ nrm) >= cos_t
+        dist = ns @ pos
+        dist -= np.float32((xyz[seed] - centre) @ ns)
+        np.abs(dist, out=dist)
+        ok &= dist < distance_m
         members = pool[ok]
         is_seed_candidate[members] = False
         is_seed_candidate[seed] = False
         if len(members) > min_points:
             labels[members] = region
             region += 1
-            keep = ~ok
-            pool, p_pool, n_pool = pool[keep], p_pool[keep], n_pool[keep]
-        if progress and cursor % 64 == 0:
+            nrm[:, ok] = 0.0
+            dead += len(members)
+            if dead > len(pool) // 4:
+                keep = nrm.any(axis=0)
+                pool, nrm, pos, dead = pool[keep], nrm[:, keep], pos[:, keep], 0
+        if progress and tries % 32 == 0:
             progress(cursor / n_candidates)
     return labels
 
@@ -106,16 +127,31 @@ def connected_components_within(labels, index, distance, radius):
     -------
     comp : ndarray (N,) int32, component id; -1 where labels is -1
     """
+    from ..parallel import map_chunks
+
+    labels = np.asarray(labels)
     n = len(labels)
-    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
-    cols = index.ravel()
     r = np.asarray(radius, dtype=np.float32)
-    limit = np.maximum(r[rows], r[cols]) if r.ndim else r
-    keep = (distance.ravel() < limit) & (labels[rows] == labels[cols]) & (labels[rows] >= 0)
-    graph = sparse.coo_matrix((np.ones(int(keep.sum()), dtype=np.int8), (rows[keep], cols[keep])), shape=(n, n))
+    valid = labels >= 0
+
+    def edges(sl):
+        # the kept neighbours of a chunk of rows, row-major: they are already the CSR
+        # layout, so no (row, col) list is built and nothing is sorted
+        nbr = index[sl]
+        limit = np.maximum(r[sl][:, None], r[nbr]) if r.ndim else r
+        keep = (distance[sl] < limit) & (labels[nbr] == labels[sl][:, None]) & valid[sl][:, None]
+        return keep.sum(axis=1), nbr[keep]
+
+    parts = map_chunks(edges, n, 100_000)
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
+    cols = np.concatenate([p[1] for p in parts]).astype(np.int32, copy=False)
+    if indptr[-1] < np.iinfo(np.int32).max:
+        indptr = indptr.astype(np.int32)
+    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr), shape=(n, n))
     _, comp = csgraph.connected_components(graph, directed=False)
     comp = comp.astype(np.int32)
-    comp[labels < 0] = -1
+    comp[~valid] = -1
     return comp
 
 
@@ -129,6 +165,26 @@ def split_regions(labels, index, distance, radius_m, min_points):
     return relabel(comp, min_points=min_points + 1)
 
 
+def _cross_links(labels, index, distance, max_distance_m):
+    """Neighbour links shorter than *max_distance_m* between two different regions.
+
+    Returns rows, cols (point indices) and a, b (their regions), each (L,); found in
+    chunks on all cores without building the full (N k) edge list.
+    """
+    from ..parallel import map_chunks
+
+    def links(sl):
+        nbr = index[sl]
+        a = labels[sl][:, None]
+        b = labels[nbr]
+        ok = (a >= 0) & (b >= 0) & (a != b) & (distance[sl] < max_distance_m)
+        r, c = np.nonzero(ok)
+        return (r + sl.start).astype(np.int32), nbr[r, c].astype(np.int32), np.broadcast_to(a, ok.shape)[r, c], b[r, c]
+
+    parts = map_chunks(links, len(labels), 100_000)
+    return tuple(np.concatenate([p[i] for p in parts]) for i in range(4))
+
+
 def region_adjacency(labels, index, distance, max_distance_m, min_links=1):
     """Adjacent regions (Alg. 3): pairs linked by a k-nearest-neighbour edge.
 
@@ -137,12 +193,7 @@ def region_adjacency(labels, index, distance, max_distance_m, min_links=1):
     pairs : ndarray (E, 2) int32, i < j
     links : ndarray (E,) int, number of point links between the two regions
     """
-    n = len(labels)
-    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
-    cols = index.ravel()
-    a, b = labels[rows], labels[cols]
-    ok = (a >= 0) & (b >= 0) & (a != b) & (distance.ravel() < max_distance_m)
-    a, b = a[ok], b[ok]
+    _, _, a, b = _cross_links(labels, index, distance, max_distance_m)
     lo, hi = np.minimum(a, b), np.maximum(a, b)
     if len(lo) == 0:
         return np.zeros((0, 2), dtype=np.int32), np.zeros(0, dtype=np.int64)
@@ -193,12 +244,7 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
     -------
     pairs : ndarray (E, 2), offsets : ndarray (E,)
     """
-    n = len(labels)
-    rows = np.repeat(np.arange(n, dtype=np.int32), index.shape[1])
-    cols = index.ravel()
-    a, b = labels[rows], labels[cols]
-    ok = (a >= 0) & (b >= 0) & (a != b) & (distance.ravel() < max_distance_m)
-    rows, cols, a, b = rows[ok], cols[ok], a[ok], b[ok]
+    _, cols, a, b = _cross_links(labels, index, distance, max_distance_m)
     if len(a) == 0:
         return np.zeros((0, 2), dtype=np.int32), np.zeros(0)
     off = np.abs(np.einsum("ij,ij->i", xyz[cols] - centroid[a], normal[a]))
