@@ -9,6 +9,7 @@ import json
 import logging
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -91,18 +92,33 @@ def _cmd_classify(args):
         raise InputError("classify needs INPUT and --output OUT.laz (see --help)")
     overrides = {"topology": False} if args.geometry_only else {}
     params = load_params(args.config, **overrides)
+    if args.tile_m or args.scheduler:
+        from .core.stream import classify_large
+
+        t0 = time.perf_counter()
+        res = classify_large(args.input, args.output, trajectory=args.trajectory, params=params,
+                             tile_m=args.tile_m or 60.0, overlap_m=args.overlap_m, scheduler=args.scheduler,
+                             progress=_Progress("classifying"))
+        for msg in res["messages"]:
+            print(f"note: {msg}", file=sys.stderr)
+        _print_counts(res["class_counts"], res["points"], time.perf_counter() - t0, args.output,
+                      f" in {res['strips']} strips")
+        return 0
     result = classify_file(args.input, args.output, trajectory=args.trajectory, params=params,
                            progress=_Progress("classifying"))
     for msg in result.messages:
         print(f"note: {msg}", file=sys.stderr)
-    counts = np.bincount(result.classification, minlength=256)
+    _print_counts(np.bincount(result.classification, minlength=256), len(result.classification),
+                  sum(result.seconds.values()), args.output)
+    return 0
+
+
+def _print_counts(counts, n, seconds, output, how=""):
     from .core import classes as C
 
-    n = len(result.classification)
-    print(f"Classified {n} points in {sum(result.seconds.values()):.1f} s -> {os.path.abspath(args.output)}")
+    print(f"Classified {n} points{how} in {seconds:.1f} s -> {os.path.abspath(output)}")
     for code, name in C.CLASS_NAMES.items():
         print(f"  {name:9s} {counts[code]:9d}  {100.0 * counts[code] / n:6.2f} %")
-    return 0
 
 
 def _cmd_evaluate(args):
@@ -144,7 +160,7 @@ def _cmd_audit(args):
     stage_progress = _Progress("auditing")
     result = run_audit(inputs, args.output_dir, trajectory=args.trajectory, standard=args.standard,
                        params=params, reference=args.reference, progress=stage_progress,
-                       overwrite=args.overwrite)
+                       overwrite=args.overwrite, scheduler=args.scheduler, tile_m=args.tile_m)
     for msg in result.messages:
         print(f"note: {msg}", file=sys.stderr)
     s = result.summary
@@ -233,6 +249,14 @@ def build_parser():
     p.add_argument("--geometry-only", action="store_true",
                    help="skip the topological verification (the paper's ablation, Fig. 16)")
     p.add_argument("--help-params", action="store_true", help="list every parameter with its default's source")
+    p.add_argument("--tile-m", type=float,
+                   help="classify a file of any size in strips this wide (metres; 60 holds 1-2 M points of a "
+                        "street scan): memory is set by the strip, not the file")
+    p.add_argument("--overlap-m", type=float, default=5.0,
+                   help="with --tile-m: context each strip sees beyond its borders (metres, default 5)")
+    p.add_argument("--scheduler", help="classify the strips on Dask: 'local' (a cluster of this machine's cores) "
+                                       "or a scheduler address tcp://host:8786 (implies strips of --tile-m, "
+                                       "default 60)")
     p.set_defaults(func=_cmd_classify)
 
     p = sub.add_parser("evaluate", help="precision, recall and F1 per class against a reference cloud",
@@ -272,6 +296,10 @@ def build_parser():
     p.add_argument("--config", help="JSON or TOML file of classifier parameters (see classify --help-params)")
     p.add_argument("--reference", help="reference cloud with the same points: its classes are scored in the report")
     p.add_argument("--overwrite", action="store_true", help="replace outputs already in the output folder")
+    p.add_argument("--scheduler", help="classify the tiles (or the strips of --tile-m) on Dask: 'local' or a "
+                                       "scheduler address tcp://host:8786")
+    p.add_argument("--tile-m", type=float,
+                   help="classify a single large scan in strips this wide (metres), memory set by the strip")
     p.set_defaults(func=_cmd_audit)
 
     p = sub.add_parser("route", help="the route a user profile can take between two points, or what blocks it",

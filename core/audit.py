@@ -139,7 +139,7 @@ class _Stages:
 
 def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=None, reference=None,
               render_maps=None, export_pdf=None, progress=None, on_stage=None, progress_per_stage=False,
-              overwrite=False):
+              overwrite=False, scheduler=None, tile_m=None, overlap_m=5.0):
     """Classify, extract, map and report one scan or a set of tiles.
 
     Parameters
@@ -166,6 +166,12 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         (for QGIS's multi-step feedback).
     overwrite : bool
         Whether outputs already in *output_dir* may be replaced.
+    scheduler : None, "local" or a Dask scheduler address
+        Where the tiles (or strips) are classified (core/executor.py); None: here, one
+        after another.
+    tile_m, overlap_m : float, optional
+        Classify a single scan in strips *tile_m* wide with *overlap_m* of context
+        (core/stream.py): memory is then set by the strip, not the scan.
 
     Returns
     -------
@@ -192,22 +198,30 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         # classify: each tile on its own, then merged (duplicates in overlaps kept once)
         stages.begin("classify")
         messages = []
-        if len(inputs) == 1:
+        if len(inputs) == 1 and (tile_m or scheduler):
+            from .stream import classify_large
+
+            res = classify_large(inputs[0], paths["classified"], trajectory=trajectory, params=params,
+                                 tile_m=tile_m or 60.0, overlap_m=overlap_m, scheduler=scheduler, progress=stages)
+            messages += res["messages"] + [f"classified in {res['strips']} strips; {res['regions_joined']} "
+                                           f"regions joined across their borders"]
+        elif len(inputs) == 1:
             result = classify_file(inputs[0], paths["classified"], trajectory=trajectory, params=params,
                                    progress=stages)
             messages += result.messages
         else:
-            from .tiles import merge_classified
+            from .executor import run_tasks
+            from .tiles import classify_tile, merge_classified
 
             tile_dir = os.path.join(staging, "tiles")
             os.makedirs(tile_dir)
-            tile_out = []
-            for i, path in enumerate(inputs):
-                out = os.path.join(tile_dir, f"{i:04d}_{os.path.splitext(os.path.basename(path))[0]}.laz")
-                result = classify_file(path, out, trajectory=trajectory, params=params,
-                                       progress=stages.part(0.9 * i / len(inputs), 0.9 * (i + 1) / len(inputs)))
-                messages += [f"{os.path.basename(path)}: {m}" for m in result.messages]
-                tile_out.append(out)
+            tile_out = [os.path.join(tile_dir, f"{i:04d}_{os.path.splitext(os.path.basename(path))[0]}.laz")
+                        for i, path in enumerate(inputs)]
+            tile_messages = run_tasks(classify_tile, [(path, out, trajectory, params)
+                                                      for path, out in zip(inputs, tile_out)],
+                                      scheduler=scheduler, progress=stages.part(0.0, 0.9), task_progress=True)
+            for path, msgs in zip(inputs, tile_messages):
+                messages += [f"{os.path.basename(path)}: {m}" for m in msgs]
             merged = merge_classified(tile_out, paths["classified"], progress=stages.part(0.9, 1.0))
             messages.append(f"{merged['tiles']} tiles merged: {merged['points']} points, "
                             f"{merged['duplicates']} duplicates from the overlaps dropped")

@@ -17,7 +17,7 @@ import numpy as np
 from .errors import InputError
 from .io.atomic import atomic_output, check_output_path
 
-__all__ = ["TILE_SUFFIXES", "find_tiles", "cut_tiles", "merge_classified"]
+__all__ = ["TILE_SUFFIXES", "find_tiles", "cut_tiles", "classify_tile", "merge_classified"]
 
 TILE_SUFFIXES = (".las", ".laz")
 #: two points closer than this in x, y and z (and equal in gps_time) are the same point
@@ -33,6 +33,16 @@ def find_tiles(folder):
     if not paths:
         raise InputError(f"Input folder '{folder}' holds no .las or .laz file; give a folder of tiles.")
     return paths
+
+
+def classify_tile(path, output_path, trajectory=None, params=None, progress=None):
+    """Classify one tile file into *output_path*; return the classifier's messages.
+
+    A module-level function so that Dask workers can run it (core/executor.py).
+    """
+    from .classify import classify_file
+
+    return list(classify_file(path, output_path, trajectory=trajectory, params=params, progress=progress).messages)
 
 
 def cut_tiles(path, output_dir, n_tiles=4, overlap_m=2.0):

@@ -19,7 +19,7 @@ from .. import classes as C
 from ..errors import InputError
 from .params import PARAM_DOCS, ClassifierParams, load_params
 
-__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_file",
+__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_file", "classify_cloud",
            "STAGES"]
 
 log = logging.getLogger(__name__)
@@ -459,17 +459,15 @@ def _assign_fragments(cls, index, distance, max_distance_m, passes=3):
     return cls
 
 
-def classify_file(input_path, output_path, trajectory=None, params=None, progress=None, overwrite=True):
-    """Read, classify and write a cloud; return the ClassificationResult.
+def classify_cloud(cloud, trajectory=None, params=None, progress=None):
+    """Classify a read :class:`~urban_ground.core.io.PointCloud`; return the ClassificationResult.
 
     *trajectory*: a CSV path, a :class:`~urban_ground.core.io.Trajectory` or None.
     """
-    from ..io import Trajectory, check_output_path, read_cloud, read_trajectory_csv, write_classified
+    from ..io import Trajectory, read_trajectory_csv
 
-    check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
-    cloud = read_cloud(input_path)
     if cloud.crs_is_geographic:
-        raise InputError(f"Input '{input_path}' is in a geographic CRS (degrees); the classifier needs metres: "
+        raise InputError(f"Input '{cloud.path}' is in a geographic CRS (degrees); the classifier needs metres: "
                          f"reproject it to a projected CRS (UTM or the national grid) first.")
     traj = None
     if trajectory is not None:
@@ -488,5 +486,18 @@ def classify_file(input_path, output_path, trajectory=None, params=None, progres
     result = classify_points(cloud.xyz, traj_local, params, progress)
     for msg in result.messages:
         log.info("%s", msg)
+    return result
+
+
+def classify_file(input_path, output_path, trajectory=None, params=None, progress=None, overwrite=True):
+    """Read, classify and write a cloud; return the ClassificationResult.
+
+    *trajectory*: a CSV path, a :class:`~urban_ground.core.io.Trajectory` or None.
+    """
+    from ..io import check_output_path, read_cloud, write_classified
+
+    check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
+    cloud = read_cloud(input_path)
+    result = classify_cloud(cloud, trajectory, params, progress)
     write_classified(output_path, cloud, result.classification, result.region, overwrite=overwrite)
     return result

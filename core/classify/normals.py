@@ -31,7 +31,7 @@ class Neighbourhood:
         return self.index.shape[1]
 
 
-def knn(xyz, k, tree=None, chunk=500_000, progress=None):
+def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
     """k nearest neighbours of every point of *xyz* (N, 3); O(N k log N).
 
     Parameters
@@ -43,25 +43,36 @@ def knn(xyz, k, tree=None, chunk=500_000, progress=None):
     chunk : int
         Points queried per call (bounds memory of the temporary float64 distances).
     progress : callable(float), optional
+    keep : int, optional
+        Store only the nearest *keep* of the *k* neighbours. With it, returns
+        ``(Neighbourhood, residual)``: the PCA residual of each point from all *k*
+        neighbours, computed chunk by chunk, so the (N, k) neighbour table never exists
+        whole (Alg. 5's k = 100 variance then costs the memory of *keep* columns).
     """
     n = len(xyz)
     if n < 2:
         raise ValueError("need at least two points")
     k = int(min(k, n - 1))
     tree = tree if tree is not None else cKDTree(xyz, balanced_tree=False, compact_nodes=False)
-    index = np.empty((n, k), dtype=np.int32)
-    distance = np.empty((n, k), dtype=np.float32)
+    stored = k if keep is None else int(min(keep, k))
+    index = np.empty((n, stored), dtype=np.int32)
+    distance = np.empty((n, stored), dtype=np.float32)
+    residual = np.empty(n, dtype=np.float32) if keep is not None else None
     for start in range(0, n, chunk):
         d, i = tree.query(xyz[start:start + chunk], k=k + 1, workers=-1)
         # the first neighbour is the point itself (or a duplicate at distance 0)
-        index[start:start + chunk] = i[:, 1:]
-        distance[start:start + chunk] = d[:, 1:]
+        index[start:start + chunk] = i[:, 1:stored + 1]
+        distance[start:start + chunk] = d[:, 1:stored + 1]
+        if keep is not None:
+            rows = np.arange(start, min(start + chunk, n))
+            residual[start:start + chunk] = pca_normals(xyz, i[:, 1:].astype(np.int32), rows=rows)[1]
         if progress:
             progress(min(1.0, (start + chunk) / n))
-    return Neighbourhood(tree=tree, index=index, distance=distance)
+    nb = Neighbourhood(tree=tree, index=index, distance=distance)
+    return nb if keep is None else (nb, residual)
 
 
-def pca_normals(xyz, index, chunk=20_000, weights=None):
+def pca_normals(xyz, index, chunk=20_000, weights=None, rows=None):
     """PCA normal and residual of every point from its neighbours (Sec. 3.1.1).
 
     The normal is the eigenvector of the smallest eigenvalue of the neighbourhood's
@@ -79,16 +90,19 @@ def pca_normals(xyz, index, chunk=20_000, weights=None):
         Neighbours of each point; the point itself is added.
     weights : ndarray (N, k) bool or float, optional
         Which neighbours count (for a radius-limited neighbourhood inside the k nearest).
+    rows : ndarray (M,) int, optional
+        The points that the rows of *index* (M, k) belong to (default: all, M = N).
 
     Returns
     -------
-    normals : ndarray (N, 3) float32, unit, oriented with n_z >= 0
-    residual : ndarray (N,) float32
+    normals : ndarray (M, 3) float32, unit, oriented with n_z >= 0
+    residual : ndarray (M,) float32
     """
     from ..parallel import map_chunks
 
     xyz = np.asarray(xyz)
-    n = len(xyz)
+    n = len(index)
+    rows = np.arange(n) if rows is None else np.asarray(rows)
     # float32 relative to the cloud's centre: 0.1 mm at 1 km, and the offsets below are
     # taken between points metres apart, where float32 is exact to a micrometre
     x32 = (xyz - xyz.mean(axis=0)).astype(np.float32)
@@ -98,7 +112,7 @@ def pca_normals(xyz, index, chunk=20_000, weights=None):
 
     def work(sl):
         d = x32[index[sl]]                      # (c, k, 3) neighbours
-        d -= x32[sl][:, None, :]                # offsets to the point (its own offset is 0)
+        d -= x32[rows[sl]][:, None, :]          # offsets to the point (its own offset is 0)
         if weights is None:
             wsum = np.float32(index.shape[1] + 1)
             s1 = d.sum(axis=1) / wsum

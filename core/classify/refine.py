@@ -4,7 +4,7 @@ import itertools
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .normals import pca_normals
+from .normals import knn
 from .segmentation import connected_components_within, relabel
 
 __all__ = ["in_plane_columns", "coplanar_refinement", "regions_under_trajectory", "road_sidewalk_refinement"]
@@ -136,15 +136,15 @@ def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory, k=100, var
     if len(pts) < k + 1:
         return labels, np.asarray(ground_regions, dtype=np.int32)
     sub = xyz[pts]
-    tree = cKDTree(sub)
-    dist, idx = tree.query(sub, k=k + 1, workers=-1)
-    _, variance = pca_normals(sub, idx[:, 1:])
+    # the k-neighbour variance chunk by chunk, keeping only the 16 nearest for the split
+    # graph (the whole (N, k + 1) int64/float64 query was the run's memory peak)
+    small_k = min(16, k)
+    nbk, variance = knn(sub, k, keep=small_k)
     low = variance < variance_threshold
     sub_labels = np.where(low, 0, -1).astype(np.int32)
     # split the low-variance points with a short neighbour graph of their own
-    small_k = min(16, k)
     radius = split_radius if np.ndim(split_radius) == 0 else np.asarray(split_radius)[pts]
-    comp = connected_components_within(sub_labels, idx[:, 1:small_k + 1], dist[:, 1:small_k + 1].astype(np.float32), radius)
+    comp = connected_components_within(sub_labels, nbk.index, nbk.distance, radius)
     comp = relabel(comp, min_points=min_points + 1)
     parts = comp >= 0
     if not parts.any():

@@ -146,6 +146,7 @@ def connected_components_within(labels, index, distance, radius):
     indptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
     cols = np.concatenate([p[1] for p in parts]).astype(np.int32, copy=False)
+    del parts  # (the chunks' copies of the columns)
     if indptr[-1] < np.iinfo(np.int32).max:
         indptr = indptr.astype(np.int32)
     graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr), shape=(n, n))

@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import InputError, OutputError
 from .atomic import atomic_output, check_output_path
 
-__all__ = ["PointCloud", "read_cloud", "read_header", "write_classified", "iter_chunks",
+__all__ = ["PointCloud", "read_cloud", "read_header", "write_classified", "iter_chunks", "ClassifiedLayout",
            "OUTPUT_POINT_FORMAT", "REGION_DIMENSION", "ORIGINAL_CLASS_DIMENSION"]
 
 log = logging.getLogger(__name__)
@@ -215,7 +215,7 @@ def iter_chunks(path, chunk_points=1_000_000):
 
 
 def _extra_params(las):
-    """ExtraBytesParams that recreate the input's extra dimensions."""
+    """ExtraBytesParams that recreate the input's extra dimensions (*las*: data or header)."""
     params = []
     for dim in las.point_format.extra_dimensions:
         params.append(laspy.ExtraBytesParams(
@@ -224,8 +224,8 @@ def _extra_params(las):
     return params
 
 
-def _output_header(cloud, point_format_id, extra):
-    src = cloud.las.header
+def _output_header(src, crs_wkt, point_format_id, extra):
+    """The output header for input header *src*: LAS 1.4, *point_format_id*, *extra* dims."""
     header = laspy.LasHeader(point_format=point_format_id, version="1.4")
     header.offsets = src.offsets
     header.scales = src.scales
@@ -236,7 +236,7 @@ def _output_header(cloud, point_format_id, extra):
     # Carry every VLR but the ones laspy rebuilds (extra bytes) and, for formats 6-10,
     # the GeoTIFF keys, which LAS 1.4 replaces by a WKT record written below.
     geotiff_ids = {34735, 34736, 34737}
-    crs = _crs_from_wkt(cloud.crs_wkt)
+    crs = _crs_from_wkt(crs_wkt)
     for vlr in src.vlrs:
         if vlr.user_id == "LASF_Spec" and vlr.record_id == 4:
             continue
@@ -248,6 +248,52 @@ def _output_header(cloud, point_format_id, extra):
     for param in extra:
         header.add_extra_dim(param)
     return header
+
+
+class ClassifiedLayout:
+    """How input points become output points (shared by the whole-file and the chunked writer).
+
+    Parameters
+    ----------
+    src_header : laspy.LasHeader, the input's
+    crs_wkt : str or None
+    input_has_classes : bool
+        Whether any input point has a non-zero classification (then it is kept in
+        ``original_classification``).
+    """
+
+    def __init__(self, src_header, crs_wkt, input_has_classes):
+        self.src_format = src_header.point_format
+        src_extra = _extra_params(src_header)
+        extra_names = {p.name for p in src_extra}
+        extra = list(src_extra)
+        self.keep_original = ORIGINAL_CLASS_DIMENSION not in extra_names and bool(input_has_classes)
+        if self.keep_original:
+            extra.append(laspy.ExtraBytesParams(
+                name=ORIGINAL_CLASS_DIMENSION, type=np.uint8,
+                description="class before Urban Ground"))
+        if REGION_DIMENSION not in extra_names:
+            extra.append(laspy.ExtraBytesParams(
+                name=REGION_DIMENSION, type=np.int32, description="Urban Ground region id"))
+        self.header = _output_header(src_header, crs_wkt, OUTPUT_POINT_FORMAT[src_header.point_format.id], extra)
+
+    def convert(self, src, classification, region):
+        """Output records for input records *src* (a LasData or a point record chunk)."""
+        n = len(src)
+        out = laspy.ScaleAwarePointRecord.zeros(n, header=self.header)
+        out_dims = set(self.header.point_format.dimension_names)
+        src_dims = list(self.src_format.dimension_names)
+        for name in src_dims:
+            if name in out_dims:
+                out[name] = src[name]
+        if "scan_angle_rank" in src_dims:
+            out["scan_angle"] = np.round(np.asarray(src["scan_angle_rank"], dtype=np.float64)
+                                         / _SCAN_ANGLE_STEP_DEG).astype(np.int16)
+        if self.keep_original:
+            out[ORIGINAL_CLASS_DIMENSION] = np.asarray(src["classification"], dtype=np.uint8)
+        out["classification"] = np.asarray(classification).astype(np.uint8)
+        out[REGION_DIMENSION] = np.asarray(region).astype(np.int32)
+        return out
 
 
 def write_classified(path, cloud, classification, region, overwrite=True):
@@ -287,34 +333,9 @@ def write_classified(path, cloud, classification, region, overwrite=True):
         raise ValueError("classification codes must be in 0..255")
 
     src = cloud.las
-    src_format = src.header.point_format.id
-    out_format = OUTPUT_POINT_FORMAT[src_format]
-    src_extra = _extra_params(src)
-    extra_names = {p.name for p in src_extra}
-    extra = list(src_extra)
-    keep_original = (ORIGINAL_CLASS_DIMENSION not in extra_names
-                     and np.any(np.asarray(src.classification) != 0))
-    if keep_original:
-        extra.append(laspy.ExtraBytesParams(
-            name=ORIGINAL_CLASS_DIMENSION, type=np.uint8,
-            description="class before Urban Ground"))
-    if REGION_DIMENSION not in extra_names:
-        extra.append(laspy.ExtraBytesParams(
-            name=REGION_DIMENSION, type=np.int32, description="Urban Ground region id"))
-
-    out = laspy.LasData(_output_header(cloud, out_format, extra))
-    out.points = laspy.ScaleAwarePointRecord.zeros(n, header=out.header)
-    out_dims = set(out.point_format.dimension_names)
-    for name in src.point_format.dimension_names:
-        if name in out_dims:
-            out[name] = src[name]
-    if "scan_angle_rank" in src.point_format.dimension_names:
-        out.scan_angle = np.round(np.asarray(src.scan_angle_rank, dtype=np.float64)
-                                  / _SCAN_ANGLE_STEP_DEG).astype(np.int16)
-    if keep_original:
-        out[ORIGINAL_CLASS_DIMENSION] = np.asarray(src.classification, dtype=np.uint8)
-    out.classification = classification.astype(np.uint8)
-    out[REGION_DIMENSION] = region.astype(np.int32)
+    layout = ClassifiedLayout(src.header, cloud.crs_wkt, np.any(np.asarray(src.classification) != 0))
+    out = laspy.LasData(layout.header)
+    out.points = layout.convert(src, classification, region)
     if getattr(src, "evlrs", None):
         out.evlrs = list(src.evlrs)
     with atomic_output(path) as tmp:

@@ -1,0 +1,118 @@
+"""Large files in strips (core/stream.py) and tasks on Dask (core/executor.py)."""
+import os
+
+import laspy
+import numpy as np
+import pytest
+
+from urban_ground.core import classes as C
+from urban_ground.core.classify import classify_file
+from urban_ground.core.errors import Cancelled, InputError
+from urban_ground.core.executor import run_tasks
+from urban_ground.core.stream import classify_large
+
+
+@pytest.fixture(scope="module")
+def whole(small_scene, tmp_path_factory):
+    """The small scene classified in one piece (the reference for the strips)."""
+    _, paths = small_scene
+    out = tmp_path_factory.mktemp("whole") / "whole.laz"
+    classify_file(paths["scene"], out, trajectory=paths["trajectory"])
+    return laspy.read(out)
+
+
+@pytest.fixture(scope="module")
+def strips(small_scene, tmp_path_factory):
+    _, paths = small_scene
+    out = tmp_path_factory.mktemp("strips") / "strips.laz"
+    res = classify_large(paths["scene"], out, trajectory=paths["trajectory"], tile_m=10.0, overlap_m=3.0,
+                         chunk_points=20_000)
+    return res, laspy.read(out), out
+
+
+def test_strips_keep_every_point_in_order_with_every_dimension(small_scene, whole, strips):
+    _, paths = small_scene
+    res, las, _ = strips
+    src = laspy.read(paths["scene"])
+    assert res["strips"] >= 3 and res["points"] == len(src.points) == len(las.points)
+    # the same output layout as the whole-file writer, and the input's values in every field
+    assert list(las.point_format.dimension_names) == list(whole.point_format.dimension_names)
+    for name in src.point_format.dimension_names:
+        if name in ("classification", "scan_angle_rank"):
+            continue
+        np.testing.assert_array_equal(np.asarray(las[name]), np.asarray(src[name]), err_msg=name)
+
+
+def test_strips_classify_like_the_whole_file(whole, strips):
+    res, las, _ = strips
+    a, b = np.asarray(whole.classification), np.asarray(las.classification)
+    assert (a == b).mean() > 0.97
+    for code in (C.ROAD, C.SIDEWALK, C.CURB):  # each class keeps its size within a few per cent
+        assert abs(int((b == code).sum()) - int((a == code).sum())) <= 0.05 * (a == code).sum() + 50
+    # the road is one region across the strip borders, not one per strip
+    region = np.asarray(las.region)
+    assert res["regions_joined"] > 0
+    road_regions, sizes = np.unique(region[(b == C.ROAD) & (region >= 0)], return_counts=True)
+    assert sizes.max() > 0.9 * (b == C.ROAD).sum()
+
+
+def test_dask_local_cluster_gives_the_serial_result(small_scene, strips, tmp_path):
+    pytest.importorskip("distributed")
+    _, paths = small_scene
+    _, serial, _ = strips
+    out = tmp_path / "dask.laz"
+    classify_large(paths["scene"], out, trajectory=paths["trajectory"], tile_m=10.0, overlap_m=3.0,
+                   chunk_points=20_000, scheduler="local")
+    las = laspy.read(out)
+    assert np.array_equal(np.asarray(las.classification), np.asarray(serial.classification))
+    assert np.array_equal(np.asarray(las.region), np.asarray(serial.region))
+
+
+def test_cancel_while_splitting_or_classifying_leaves_nothing(small_scene, tmp_path):
+    _, paths = small_scene
+    for at in (0.05, 0.5):
+        def progress(f, at=at):
+            if f >= at:
+                raise Cancelled("cancelled")
+
+        with pytest.raises(Cancelled):
+            classify_large(paths["scene"], tmp_path / "c.laz", trajectory=paths["trajectory"], tile_m=10.0,
+                           overlap_m=3.0, chunk_points=20_000, progress=progress)
+        assert os.listdir(tmp_path) == []  # no output, no partial file, no strips
+
+
+def test_bad_strip_parameters_are_refused(small_scene, tmp_path):
+    _, paths = small_scene
+    with pytest.raises(InputError, match="tile_m"):
+        classify_large(paths["scene"], tmp_path / "x.laz", tile_m=0)
+    with pytest.raises(InputError, match="overlap_m"):
+        classify_large(paths["scene"], tmp_path / "x.laz", tile_m=10, overlap_m=6)
+    assert os.listdir(tmp_path) == []
+
+
+def test_serial_tasks_report_progress_inside_each_task():
+    seen = []
+
+    def task(x, progress=None):
+        progress(0.5)
+        return x * 2
+
+    assert run_tasks(task, [(1,), (2,)], progress=seen.append, task_progress=True) == [2, 4]
+    assert seen == [0.25, 0.5, 0.75, 1.0]
+
+
+def test_unreachable_scheduler_is_a_clear_error():
+    pytest.importorskip("distributed")
+    with pytest.raises(InputError, match="Dask scheduler"):
+        run_tasks(abs, [(1,)], scheduler="tcp://127.0.0.1:1")
+
+
+def test_cli_classify_in_strips(small_scene, tmp_path, cli):
+    _, paths = small_scene
+    out = tmp_path / "cli.laz"
+    result = cli("classify", paths["scene"], "--trajectory", paths["trajectory"], "--output", out,
+                 "--tile-m", "10", "--overlap-m", "3")
+    assert result.returncode == 0, result.stderr
+    assert "strips" in result.stdout and os.path.isfile(out)
+    bad = cli("classify", paths["scene"], "--output", tmp_path / "b.laz", "--tile-m", "-1")
+    assert bad.returncode == 2 and "tile_m" in bad.stderr and "Traceback" not in bad.stderr
