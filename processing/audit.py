@@ -6,7 +6,7 @@ from qgis.core import (QgsApplication, QgsProcessingMultiStepFeedback,
                        QgsProcessingParameterEnum, QgsProcessingParameterFile,
                        QgsProcessingParameterFolderDestination)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback
+from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
 
 __all__ = ["AuditAlgorithm", "load_audit_layers"]
 
@@ -35,6 +35,8 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
     REFERENCE = "REFERENCE"
     PDF = "PDF"
     LOAD_LAYERS = "LOAD_LAYERS"
+    STRIP_WIDTH = "STRIP_WIDTH"
+    SCHEDULER = "SCHEDULER"
     OUTPUT_DIR = "OUTPUT_DIR"
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "open3d", "shapely", "networkx")
@@ -60,7 +62,10 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             "was. Outputs of an earlier audit in the same folder are replaced.\n"
             "Trajectory: the scanner's path as CSV (time,x,y,z); without one the road is found from the scan "
             "alone (see the log). Reference: a cloud with the same points whose classes are scored in the "
-            "report. The layers are loaded in a group 'Urban Ground — <scan name>' with their styles.")
+            "report. The layers are loaded in a group 'Urban Ground — <scan name>' with their styles.\n\n"
+            "Large scans: a strip width (advanced, metres) classifies a single scan strip by strip in bounded "
+            "memory; a Dask scheduler address (tcp://host:8786) classifies the tiles or strips on that "
+            "cluster (its workers need Urban Ground and must see the output folder).")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         from ..core.features.standards import STANDARD_IDS
@@ -91,7 +96,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
                                           defaultValue=True),
             QgsProcessingParameterBoolean(self.LOAD_LAYERS, self.tr("Load the layers into the project"),
                                           defaultValue=True),
-        ]
+        ] + strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER)
         from qgis.core import QgsProcessingParameterDefinition
 
         for param in advanced:
@@ -119,6 +124,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
         reference = self.parameterAsFile(parameters, self.REFERENCE, context) or None
         output_dir = self.parameterAsString(parameters, self.OUTPUT_DIR, context)
         want_pdf = self.parameterAsBoolean(parameters, self.PDF, context)
+        strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
         if len(inputs) > 1:
@@ -136,7 +142,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
         result = core_call(run_audit, inputs, output_dir, trajectory=trajectory, standard=standard, params=params,
                            reference=reference, render_maps=render_maps, export_pdf=export_pdf if want_pdf else None,
                            progress=progress_callback(multi, 0, 100), on_stage=on_stage, progress_per_stage=True,
-                           overwrite=True)
+                           overwrite=True, scheduler=scheduler, tile_m=strip_m)
         for msg in result.messages:
             feedback.pushInfo(msg)
         s = result.summary

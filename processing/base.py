@@ -76,3 +76,29 @@ def core_call(func, *args, **kwargs):
     except UrbanGroundError as exc:
         message = str(exc)
     raise QgsProcessingException(message)
+
+
+def strip_parameters(alg, strip_key, scheduler_key):
+    """The two advanced parameters for large files: strip width (m) and a Dask scheduler."""
+    from qgis.core import QgsProcessingParameterDefinition, QgsProcessingParameterNumber, QgsProcessingParameterString
+
+    width = QgsProcessingParameterNumber(strip_key, alg.tr("Strip width for large files (m; 0: the whole file "
+                                                           "at once)"),
+                                         type=QgsProcessingParameterNumber.Type.Double, defaultValue=0.0,
+                                         minValue=0.0)
+    scheduler = QgsProcessingParameterString(scheduler_key, alg.tr("Dask scheduler address (tcp://host:8786)"),
+                                             optional=True)
+    for p in (width, scheduler):
+        p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+    return [width, scheduler]
+
+
+def read_strip_parameters(alg, parameters, context, strip_key, scheduler_key):
+    """(strip width in m or None, scheduler address or None) from *parameters*."""
+    width = alg.parameterAsDouble(parameters, strip_key, context)
+    scheduler = (alg.parameterAsString(parameters, scheduler_key, context) or "").strip() or None
+    if scheduler == "local":
+        # a local cluster would start its workers with QGIS's own executable
+        raise QgsProcessingException(alg.tr("Inside QGIS give the address of a running Dask scheduler "
+                                            "(tcp://host:8786); 'local' works from the command line."))
+    return (width if width > 0 else None), scheduler

@@ -6,7 +6,7 @@ from qgis.core import (QgsProcessing, QgsProcessingException, QgsProcessingOutpu
                        QgsProcessingParameterFeatureSource, QgsProcessingParameterFile,
                        QgsProcessingParameterFileDestination, QgsProcessingParameterNumber)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback
+from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
 
 __all__ = ["ClassifyAlgorithm"]
 
@@ -40,6 +40,8 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
     TRAJECTORY_CSV = "TRAJECTORY_CSV"
     TRAJECTORY_LAYER = "TRAJECTORY_LAYER"
     CONFIG = "CONFIG"
+    STRIP_WIDTH = "STRIP_WIDTH"
+    SCHEDULER = "SCHEDULER"
     OUTPUT = "OUTPUT"
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy",)
     GROUP = ("classification", "Classification")
@@ -63,7 +65,12 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             "Output: a LAS 1.4 / LAZ file with every input point in input order and every input dimension, "
             "the class in 'classification' and the segmentation in the extra dimension 'region'. Defaults "
             "are the paper's (Table 4); the advanced parameters and a JSON/TOML configuration file override "
-            "them.")
+            "them.\n\n"
+            "Large files: a strip width (advanced, metres; 60 holds 1-2 M points of a street scan) classifies "
+            "the file strip by strip with 5 m of context on each side and stitches the regions across the "
+            "borders, so memory is set by the strip, not the file. A Dask scheduler address "
+            "(tcp://host:8786) classifies the strips on that cluster; its workers need Urban Ground and must "
+            "see the output folder.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         from ..core.classify.params import ClassifierParams
@@ -92,6 +99,8 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
                                        fileFilter="JSON/TOML (*.json *.toml)")
         p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         self.addParameter(p)
+        for p in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
+            self.addParameter(p)
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("Classified point cloud"), fileFilter="LAZ (*.laz);;LAS (*.las)"))
         self.addOutput(QgsProcessingOutputNumber("POINT_COUNT", self.tr("Number of points")))
@@ -127,6 +136,17 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             trajectory = core_call(trajectory_from_source, source)
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
+        strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
+        if strip_m or scheduler:
+            from ..core.stream import classify_large
+
+            res = core_call(classify_large, path, out, trajectory=trajectory, params=params,
+                            tile_m=strip_m or 60.0, scheduler=scheduler, progress=progress_callback(feedback))
+            for msg in res["messages"]:
+                feedback.pushInfo(msg)
+            feedback.pushInfo(self.tr(f"Wrote {res['points']} classified points ({res['strips']} strips) to "
+                                      f"{os.path.abspath(out)}"))
+            return {self.OUTPUT: out, "POINT_COUNT": res["points"]}
         result = core_call(classify_file, path, out, trajectory=trajectory, params=params,
                            progress=progress_callback(feedback))
         for msg in result.messages:

@@ -143,7 +143,13 @@ def region_areas(xyz, labels, n_regions, pixel_m=0.1, spacing=None):
     med = np.array([np.median(sorted_px[s:s + c]) if c else pixel_m for s, c in zip(starts, counts)])
     size = med[lab]
     cell = np.floor(xyz[ok, :2] / size[:, None]).astype(np.int64)
-    key = np.stack([lab.astype(np.int64), cell[:, 0], cell[:, 1]], axis=1)
-    uniq = np.unique(key, axis=0)
-    n_cells = np.bincount(uniq[:, 0], minlength=n_regions)
+    cell -= cell.min(axis=0)
+    span = cell.max(axis=0) + 1
+    if len(cell) and float(n_regions) * float(span[0]) * float(span[1]) < 2.0 ** 62:
+        # one int64 key per (region, cell): a 1-D unique, several times faster than rows
+        key = (lab.astype(np.int64) * span[0] + cell[:, 0]) * span[1] + cell[:, 1]
+        n_cells = np.bincount(np.unique(key) // (span[0] * span[1]), minlength=n_regions)
+    else:
+        key = np.stack([lab.astype(np.int64), cell[:, 0], cell[:, 1]], axis=1)
+        n_cells = np.bincount(np.unique(key, axis=0)[:, 0], minlength=n_regions)
     return n_cells * med ** 2
