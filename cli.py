@@ -92,9 +92,13 @@ def _cmd_classify(args):
         raise InputError("classify needs INPUT and --output OUT.laz (see --help)")
     overrides = {"topology": False} if args.geometry_only else {}
     params = load_params(args.config, **overrides)
-    if args.tile_m or args.scheduler:
-        from .core.stream import classify_large
+    from .core.stream import classify_large, too_big_for_memory
 
+    # a file that would not fit in memory goes in strips instead of to the OOM killer
+    reason = None if (args.tile_m or args.scheduler) else too_big_for_memory(args.input)
+    if reason:
+        print(f"note: {reason}; classifying it in 60 m strips (--tile-m to choose the width)", file=sys.stderr)
+    if args.tile_m or args.scheduler or reason:
         t0 = time.perf_counter()
         res = classify_large(args.input, args.output, trajectory=args.trajectory, params=params,
                              tile_m=args.tile_m or 60.0, overlap_m=args.overlap_m, scheduler=args.scheduler,

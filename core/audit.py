@@ -198,7 +198,14 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         # classify: each tile on its own, then merged (duplicates in overlaps kept once)
         stages.begin("classify")
         messages = []
-        if len(inputs) == 1 and (tile_m or scheduler):
+        reason = None
+        if len(inputs) == 1 and not (tile_m or scheduler):
+            from .stream import too_big_for_memory
+
+            reason = too_big_for_memory(inputs[0])
+            if reason:
+                messages.append(f"{reason}: classified in 60 m strips")
+        if len(inputs) == 1 and (tile_m or scheduler or reason):
             from .stream import classify_large
 
             res = classify_large(inputs[0], paths["classified"], trajectory=trajectory, params=params,

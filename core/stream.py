@@ -28,9 +28,50 @@ import numpy as np
 from .errors import InputError, OutputError
 from .io.atomic import atomic_output, check_output_path
 
-__all__ = ["classify_large", "classify_strip"]
+__all__ = ["classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb", "too_big_for_memory"]
 
 _LAS_SUFFIXES = (".las", ".laz")
+#: peak memory of the in-memory classifier per point (bench/perf.json: 1.22 KB at 1.6 M
+#: points, 1.18 KB at 5 M), with a margin
+_BYTES_PER_POINT = 1400
+#: share of the available memory a run may plan to use
+_MEMORY_SHARE = 0.8
+
+
+def memory_needed_mb(n_points):
+    """Estimated peak memory (MB) of classifying *n_points* in one piece."""
+    return 200.0 + n_points * _BYTES_PER_POINT / 2 ** 20
+
+
+def available_memory_mb():
+    """Memory this process can still use (MB): ``URBAN_GROUND_MEMORY_MB`` if set, else the
+    kernel's MemAvailable (None where unknown)."""
+    env = os.environ.get("URBAN_GROUND_MEMORY_MB", "").strip()
+    if env:
+        try:
+            return float(env)
+        except ValueError:
+            raise InputError(f"URBAN_GROUND_MEMORY_MB must be a number of megabytes, not {env!r}") from None
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        return None
+    return None
+
+
+def too_big_for_memory(path):
+    """A one-line reason when classifying *path* in one piece would not fit in memory, else None."""
+    from .io import read_header
+
+    n = read_header(path).point_count
+    need, have = memory_needed_mb(n), available_memory_mb()
+    if have is None or need <= _MEMORY_SHARE * have:
+        return None
+    return (f"'{os.path.basename(os.fspath(path))}' has {n} points: classifying it in one piece needs about "
+            f"{need / 1024:.1f} GB, more than the {have / 1024:.1f} GB available")
 
 
 def _strip_edges(header, tile_m):

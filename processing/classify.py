@@ -137,8 +137,12 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
         strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
-        if strip_m or scheduler:
-            from ..core.stream import classify_large
+        from ..core.stream import classify_large, too_big_for_memory
+
+        reason = None if (strip_m or scheduler) else core_call(too_big_for_memory, path)
+        if reason:
+            feedback.pushWarning(self.tr(f"{reason}: classifying it in 60 m strips (see the strip width)."))
+        if strip_m or scheduler or reason:
 
             res = core_call(classify_large, path, out, trajectory=trajectory, params=params,
                             tile_m=strip_m or 60.0, scheduler=scheduler, progress=progress_callback(feedback))

@@ -116,3 +116,36 @@ def test_cli_classify_in_strips(small_scene, tmp_path, cli):
     assert "strips" in result.stdout and os.path.isfile(out)
     bad = cli("classify", paths["scene"], "--output", tmp_path / "b.laz", "--tile-m", "-1")
     assert bad.returncode == 2 and "tile_m" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_qgis_process_classify_in_strips(small_scene, whole, tmp_path, qgis_process):
+    _, paths = small_scene
+    out = tmp_path / "qp.laz"
+    result = qgis_process("run", "urbanground:classify", f"--INPUT={paths['scene']}",
+                          f"--TRAJECTORY_CSV={paths['trajectory']}", "--STRIP_WIDTH=12", f"--OUTPUT={out}")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "strips" in result.stdout
+    las = laspy.read(out)
+    assert len(las.points) == len(whole.points)
+    assert (np.asarray(las.classification) == np.asarray(whole.classification)).mean() > 0.97
+    local = qgis_process("run", "urbanground:classify", f"--INPUT={paths['scene']}", "--SCHEDULER=local",
+                         f"--OUTPUT={tmp_path / 'l.laz'}")
+    assert local.returncode != 0 and "running Dask scheduler" in local.stdout + local.stderr
+    assert "Traceback" not in local.stdout + local.stderr
+    assert not os.path.exists(tmp_path / "l.laz")
+
+
+def test_a_file_too_big_for_memory_is_classified_in_strips(small_scene, tmp_path, cli, monkeypatch):
+    from urban_ground.core.stream import memory_needed_mb, too_big_for_memory
+
+    _, paths = small_scene
+    n = laspy.open(paths["scene"]).header.point_count
+    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", str(memory_needed_mb(n) * 10))
+    assert too_big_for_memory(paths["scene"]) is None
+    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", str(memory_needed_mb(n) / 2))
+    assert "needs about" in too_big_for_memory(paths["scene"])
+    out = tmp_path / "guarded.laz"
+    result = cli("classify", paths["scene"], "--trajectory", paths["trajectory"], "--output", out)
+    assert result.returncode == 0, result.stderr
+    assert "60 m strips" in result.stderr and "strips" in result.stdout
+    assert len(laspy.read(out).points) == n
