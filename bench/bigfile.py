@@ -79,6 +79,9 @@ def _write_big(work, parts, part_length_m):
             rec = laspy.ScaleAwarePointRecord.zeros(len(las.points), header=writer.header)
             for name in las.point_format.dimension_names:
                 rec[name] = las[name]
+            # each part has its own offsets: the raw X, Y, Z copied above are re-scaled here
+            for name in ("x", "y", "z"):
+                rec[name] = np.asarray(las[name])
             writer.write_points(rec)
             traj = read_trajectory_csv(paths["trajectory"])
             traj_xyz.append(traj.xyz)

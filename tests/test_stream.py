@@ -68,6 +68,19 @@ def test_dask_local_cluster_gives_the_serial_result(small_scene, strips, tmp_pat
     assert np.array_equal(np.asarray(las.region), np.asarray(serial.region))
 
 
+def test_a_running_scheduler_given_by_address_gives_the_serial_result(small_scene, strips, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    _, paths = small_scene
+    _, serial, _ = strips
+    out = tmp_path / "remote.laz"
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        classify_large(paths["scene"], out, trajectory=paths["trajectory"], tile_m=10.0, overlap_m=3.0,
+                       chunk_points=20_000, scheduler=cluster.scheduler_address)
+    las = laspy.read(out)
+    assert np.array_equal(np.asarray(las.classification), np.asarray(serial.classification))
+
+
 def test_cancel_while_splitting_or_classifying_leaves_nothing(small_scene, tmp_path):
     _, paths = small_scene
     for at in (0.05, 0.5):
