@@ -19,8 +19,8 @@ from .. import classes as C
 from ..errors import InputError
 from .params import PARAM_DOCS, ClassifierParams, load_params
 
-__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_file", "classify_cloud",
-           "STAGES"]
+__all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_cloud",
+           "classify_file", "STAGES"]
 
 log = logging.getLogger(__name__)
 
