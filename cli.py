@@ -9,9 +9,6 @@ import json
 import logging
 import os
 import sys
-import time
-
-import numpy as np
 
 __all__ = ["main", "build_parser"]
 
@@ -80,7 +77,7 @@ def _cmd_info(args):
 
 
 def _cmd_classify(args):
-    from .core.classify import PARAM_DOCS, classify_file, load_params
+    from .core.classify import PARAM_DOCS, load_params
 
     if args.help_params:
         for name, doc in PARAM_DOCS.items():
@@ -92,28 +89,19 @@ def _cmd_classify(args):
         raise InputError("classify needs INPUT and --output OUT.laz (see --help)")
     overrides = {"topology": False} if args.geometry_only else {}
     params = load_params(args.config, **overrides)
-    from .core.stream import classify_large, too_big_for_memory
+    from .core.stream import DEFAULT_STRIP_M, classify_scan
 
-    # a file that would not fit in memory goes in strips instead of to the OOM killer
-    reason = None if (args.tile_m or args.scheduler) else too_big_for_memory(args.input)
-    if reason:
-        print(f"note: {reason}; classifying it in 60 m strips (--tile-m to choose the width)", file=sys.stderr)
-    if args.tile_m or args.scheduler or reason:
-        t0 = time.perf_counter()
-        res = classify_large(args.input, args.output, trajectory=args.trajectory, params=params,
-                             tile_m=args.tile_m or 60.0, overlap_m=args.overlap_m, scheduler=args.scheduler,
-                             progress=_Progress("classifying"))
-        for msg in res["messages"]:
-            print(f"note: {msg}", file=sys.stderr)
-        _print_counts(res["class_counts"], res["points"], time.perf_counter() - t0, args.output,
-                      f" in {res['strips']} strips")
-        return 0
-    result = classify_file(args.input, args.output, trajectory=args.trajectory, params=params,
-                           progress=_Progress("classifying"))
-    for msg in result.messages:
+    def guard(reason):  # a file that would not fit in memory goes in strips, not to the OOM killer
+        print(f"note: {reason}; classifying it in {DEFAULT_STRIP_M:g} m strips (--tile-m to choose the width)",
+              file=sys.stderr)
+
+    res = classify_scan(args.input, args.output, trajectory=args.trajectory, params=params, tile_m=args.tile_m,
+                        overlap_m=args.overlap_m, scheduler=args.scheduler, progress=_Progress("classifying"),
+                        on_guard=guard)
+    for msg in res["messages"]:
         print(f"note: {msg}", file=sys.stderr)
-    _print_counts(np.bincount(result.classification, minlength=256), len(result.classification),
-                  sum(result.seconds.values()), args.output)
+    _print_counts(res["class_counts"], res["points"], res["seconds"], args.output,
+                  f" in {res['strips']} strips" if res["strips"] else "")
     return 0
 
 

@@ -178,7 +178,6 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
     AuditResult
     """
     from . import report as rpt
-    from .classify import classify_file
     from .features import LAYERS, extract_cloud, load_standard, write_layers
     from .features.osm import export_osm
     from .io import read_cloud
@@ -198,24 +197,17 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         # classify: each tile on its own, then merged (duplicates in overlaps kept once)
         stages.begin("classify")
         messages = []
-        reason = None
-        if len(inputs) == 1 and not (tile_m or scheduler):
-            from .stream import too_big_for_memory
+        if len(inputs) == 1:
+            from .stream import DEFAULT_STRIP_M, classify_scan
 
-            reason = too_big_for_memory(inputs[0])
-            if reason:
-                messages.append(f"{reason}: classified in 60 m strips")
-        if len(inputs) == 1 and (tile_m or scheduler or reason):
-            from .stream import classify_large
-
-            res = classify_large(inputs[0], paths["classified"], trajectory=trajectory, params=params,
-                                 tile_m=tile_m or 60.0, overlap_m=overlap_m, scheduler=scheduler, progress=stages)
-            messages += res["messages"] + [f"classified in {res['strips']} strips; {res['regions_joined']} "
-                                           f"regions joined across their borders"]
-        elif len(inputs) == 1:
-            result = classify_file(inputs[0], paths["classified"], trajectory=trajectory, params=params,
-                                   progress=stages)
-            messages += result.messages
+            res = classify_scan(inputs[0], paths["classified"], trajectory=trajectory, params=params, tile_m=tile_m,
+                                overlap_m=overlap_m, scheduler=scheduler, progress=stages,
+                                on_guard=lambda reason: messages.append(
+                                    f"{reason}: classified in {DEFAULT_STRIP_M:g} m strips"))
+            messages += res["messages"]
+            if res["strips"]:
+                messages.append(f"classified in {res['strips']} strips; {res['regions_joined']} regions joined "
+                                f"across their borders")
         else:
             from .executor import run_tasks
             from .tiles import classify_tile, merge_classified

@@ -28,7 +28,8 @@ import numpy as np
 from .errors import InputError, OutputError
 from .io.atomic import atomic_output, check_output_path
 
-__all__ = ["classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb", "too_big_for_memory"]
+__all__ = ["classify_scan", "classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb",
+           "too_big_for_memory", "DEFAULT_STRIP_M"]
 
 _LAS_SUFFIXES = (".las", ".laz")
 #: peak memory of the in-memory classifier per point (bench/perf.json: 1.22 KB at 1.6 M
@@ -36,6 +37,8 @@ _LAS_SUFFIXES = (".las", ".laz")
 _BYTES_PER_POINT = 1400
 #: share of the available memory a run may plan to use
 _MEMORY_SHARE = 0.8
+#: strip width when strips are used without one being given (1-2 M points of a street scan)
+DEFAULT_STRIP_M = 60.0
 
 
 def memory_needed_mb(n_points):
@@ -223,7 +226,7 @@ def _stitch(n, index_paths, result_paths):
     return cls, out, offset - n_joined
 
 
-def classify_large(input_path, output_path, trajectory=None, params=None, tile_m=60.0, overlap_m=5.0,
+def classify_large(input_path, output_path, trajectory=None, params=None, tile_m=DEFAULT_STRIP_M, overlap_m=5.0,
                    scheduler=None, progress=None, overwrite=True, work_dir=None, chunk_points=1_000_000):
     """Classify a LAS/LAZ of any size strip by strip; write the classified cloud.
 
@@ -308,3 +311,34 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
     log_lines = [f"strip {i + 1}: {m}" for i, msgs in enumerate(messages) for m in msgs]
     return {"points": int(n), "strips": len(strips), "regions_joined": int(joined), "seconds": seconds,
             "class_counts": np.bincount(cls, minlength=256), "messages": log_lines}
+
+
+def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=None, overlap_m=5.0,
+                  scheduler=None, progress=None, overwrite=True, on_guard=None):
+    """Classify one scan in one piece, or in strips when asked (*tile_m* or *scheduler*) or
+    when it would not fit in memory; the one decision behind the CLI, the audit and
+    ``urbanground:classify``. *on_guard(reason)* is called, before any work, when the
+    memory guard chooses strips.
+
+    Returns
+    -------
+    dict: points, class_counts ((256,)), messages, strips (0: one piece), regions_joined,
+    seconds (wall), stage_seconds (the classifier's stages, one piece only), guard (the
+    reason strips were chosen without being asked, or None)
+    """
+    guard = None if (tile_m or scheduler) else too_big_for_memory(input_path)
+    if guard and on_guard:
+        on_guard(guard)
+    if tile_m or scheduler or guard:
+        t0 = time.perf_counter()
+        res = classify_large(input_path, output_path, trajectory=trajectory, params=params,
+                             tile_m=tile_m or DEFAULT_STRIP_M, overlap_m=overlap_m, scheduler=scheduler,
+                             progress=progress, overwrite=overwrite)
+        return dict(res, seconds=time.perf_counter() - t0, stage_seconds={}, guard=guard)
+    from .classify import classify_file
+
+    result = classify_file(input_path, output_path, trajectory=trajectory, params=params, progress=progress,
+                           overwrite=overwrite)
+    return {"points": len(result.classification), "class_counts": np.bincount(result.classification, minlength=256),
+            "messages": list(result.messages), "strips": 0, "regions_joined": 0,
+            "seconds": sum(result.seconds.values()), "stage_seconds": result.seconds, "guard": None}

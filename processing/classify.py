@@ -106,7 +106,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         self.addOutput(QgsProcessingOutputNumber("POINT_COUNT", self.tr("Number of points")))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..core.classify import classify_file, load_params
+        from ..core.classify import load_params
         from ..core.classify.params import ClassifierParams
 
         path = self.parameterAsFile(parameters, self.INPUT, context)
@@ -137,25 +137,16 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
         strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
-        from ..core.stream import classify_large, too_big_for_memory
+        from ..core.stream import DEFAULT_STRIP_M, classify_scan
 
-        reason = None if (strip_m or scheduler) else core_call(too_big_for_memory, path)
-        if reason:
-            feedback.pushWarning(self.tr(f"{reason}: classifying it in 60 m strips (see the strip width)."))
-        if strip_m or scheduler or reason:
-
-            res = core_call(classify_large, path, out, trajectory=trajectory, params=params,
-                            tile_m=strip_m or 60.0, scheduler=scheduler, progress=progress_callback(feedback))
-            for msg in res["messages"]:
-                feedback.pushInfo(msg)
-            feedback.pushInfo(self.tr(f"Wrote {res['points']} classified points ({res['strips']} strips) to "
-                                      f"{os.path.abspath(out)}"))
-            return {self.OUTPUT: out, "POINT_COUNT": res["points"]}
-        result = core_call(classify_file, path, out, trajectory=trajectory, params=params,
-                           progress=progress_callback(feedback))
-        for msg in result.messages:
+        res = core_call(classify_scan, path, out, trajectory=trajectory, params=params, tile_m=strip_m,
+                        scheduler=scheduler, progress=progress_callback(feedback),
+                        on_guard=lambda reason: feedback.pushWarning(self.tr(
+                            f"{reason}: classifying it in {DEFAULT_STRIP_M:g} m strips (see the strip width).")))
+        for msg in res["messages"]:
             feedback.pushInfo(msg)
-        for stage, sec in result.seconds.items():
+        for stage, sec in res["stage_seconds"].items():
             feedback.pushDebugInfo(f"{stage}: {sec:.1f} s")
-        feedback.pushInfo(self.tr(f"Wrote {len(result.classification)} classified points to {os.path.abspath(out)}"))
-        return {self.OUTPUT: out, "POINT_COUNT": len(result.classification)}
+        how = f" ({res['strips']} strips)" if res["strips"] else ""
+        feedback.pushInfo(self.tr(f"Wrote {res['points']} classified points{how} to {os.path.abspath(out)}"))
+        return {self.OUTPUT: out, "POINT_COUNT": res["points"]}
