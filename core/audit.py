@@ -139,7 +139,7 @@ class _Stages:
 
 def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=None, reference=None,
               render_maps=None, export_pdf=None, progress=None, on_stage=None, progress_per_stage=False,
-              overwrite=False, scheduler=None, tile_m=None, overlap_m=5.0):
+              overwrite=False, scheduler=None, tile_m=None, overlap_m=5.0, worker=False):
     """Classify, extract, map and report one scan or a set of tiles.
 
     Parameters
@@ -172,6 +172,9 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
     tile_m, overlap_m : float, optional
         Classify a single scan in strips *tile_m* wide with *overlap_m* of context
         (core/stream.py): memory is then set by the strip, not the scan.
+    worker : bool
+        Classify a single scan in a separate Python process (core/worker.py), so that a
+        native crash is an error message and not the end of the calling QGIS session.
 
     Returns
     -------
@@ -201,7 +204,7 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
             from .stream import DEFAULT_STRIP_M, classify_scan
 
             res = classify_scan(inputs[0], paths["classified"], trajectory=trajectory, params=params, tile_m=tile_m,
-                                overlap_m=overlap_m, scheduler=scheduler, progress=stages,
+                                overlap_m=overlap_m, scheduler=scheduler, progress=stages, worker=worker,
                                 on_guard=lambda reason: messages.append(
                                     f"{reason}: classified in {DEFAULT_STRIP_M:g} m strips"))
             messages += res["messages"]

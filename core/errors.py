@@ -6,7 +6,7 @@ with code 2; the Processing algorithms turn it into a ``QgsProcessingException``
 Anything else that escapes is a bug.
 """
 
-__all__ = ["UrbanGroundError", "InputError", "OutputError", "DependencyError", "Cancelled"]
+__all__ = ["UrbanGroundError", "InputError", "OutputError", "DependencyError", "Cancelled", "WorkerCrashed"]
 
 
 class UrbanGroundError(Exception):
@@ -27,3 +27,8 @@ class DependencyError(UrbanGroundError, ImportError):
 
 class Cancelled(UrbanGroundError):
     """The user cancelled; raised from a progress callback and not reported as a failure."""
+
+
+class WorkerCrashed(UrbanGroundError):
+    """The separate process doing the heavy work died (a native crash, a kill, the OOM
+    killer) or hit a bug; the caller's session is unaffected and no output was kept."""

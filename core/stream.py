@@ -17,6 +17,7 @@ region), whatever the file size. Strips, not a 2-D grid, because the classifier 
 street under the trajectory in every tile and a strip across a street always holds it.
 Complexity O(N) I/O plus the classifier's cost per strip.
 """
+import glob
 import os
 import shutil
 import tempfile
@@ -314,7 +315,7 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
 
 
 def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=None, overlap_m=5.0,
-                  scheduler=None, progress=None, overwrite=True, on_guard=None):
+                  scheduler=None, progress=None, overwrite=True, on_guard=None, worker=False):
     """Classify one scan in one piece, or in strips when asked (*tile_m* or *scheduler*) or
     when it would not fit in memory; the one decision behind the CLI, the audit and
     ``urbanground:classify``. *on_guard(reason)* is called, before any work, when the
@@ -325,7 +326,22 @@ def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=
     dict: points, class_counts ((256,)), messages, strips (0: one piece), regions_joined,
     seconds (wall), stage_seconds (the classifier's stages, one piece only), guard (the
     reason strips were chosen without being asked, or None)
+
+    With *worker*, all of it runs in a separate Python process (core.worker): a native
+    crash there is a :class:`~urban_ground.core.errors.WorkerCrashed` error here, and the
+    partial output and strip folders it left are removed.
     """
+    if worker:
+        from .worker import run_in_worker
+
+        folder = os.path.dirname(os.path.abspath(output_path))
+        stem, suffix = os.path.splitext(os.path.basename(output_path))
+        kwargs = dict(input_path=input_path, output_path=output_path, trajectory=trajectory, params=params,
+                      tile_m=tile_m, overlap_m=overlap_m, scheduler=scheduler, overwrite=overwrite)
+        return run_in_worker(classify_scan, kwargs, progress=progress,
+                             callbacks={"on_guard": on_guard} if on_guard else None,
+                             cleanup=[os.path.join(folder, f".{glob.escape(stem)}.*.partial{suffix}"),
+                                      os.path.join(folder, ".urban_ground_strips_*")])
     guard = None if (tile_m or scheduler) else too_big_for_memory(input_path)
     if guard and on_guard:
         on_guard(guard)

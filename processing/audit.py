@@ -6,7 +6,8 @@ from qgis.core import (QgsApplication, QgsProcessingMultiStepFeedback,
                        QgsProcessingParameterEnum, QgsProcessingParameterFile,
                        QgsProcessingParameterFolderDestination)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
+from .base import (UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters,
+                   worker_parameter)
 
 __all__ = ["AuditAlgorithm", "load_audit_layers"]
 
@@ -37,6 +38,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
     LOAD_LAYERS = "LOAD_LAYERS"
     STRIP_WIDTH = "STRIP_WIDTH"
     SCHEDULER = "SCHEDULER"
+    SEPARATE_PROCESS = "SEPARATE_PROCESS"
     OUTPUT_DIR = "OUTPUT_DIR"
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "open3d", "shapely", "networkx")
@@ -65,7 +67,9 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             "report. The layers are loaded in a group 'Urban Ground — <scan name>' with their styles.\n\n"
             "Large scans: a strip width (advanced, metres) classifies a single scan strip by strip in bounded "
             "memory; a Dask scheduler address (tcp://host:8786) classifies the tiles or strips on that "
-            "cluster (its workers need Urban Ground and must see the output folder).")
+            "cluster (its workers need Urban Ground and must see the output folder).\n\n"
+            "A single scan is classified in a separate Python process by default (advanced): a crash of a "
+            "native library there fails the algorithm with a message, leaves no output and keeps QGIS running.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         from ..core.features.standards import STANDARD_IDS
@@ -96,7 +100,8 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
                                           defaultValue=True),
             QgsProcessingParameterBoolean(self.LOAD_LAYERS, self.tr("Load the layers into the project"),
                                           defaultValue=True),
-        ] + strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER)
+        ] + strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER) + [
+            worker_parameter(self, self.SEPARATE_PROCESS)]
         from qgis.core import QgsProcessingParameterDefinition
 
         for param in advanced:
@@ -142,7 +147,8 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
         result = core_call(run_audit, inputs, output_dir, trajectory=trajectory, standard=standard, params=params,
                            reference=reference, render_maps=render_maps, export_pdf=export_pdf if want_pdf else None,
                            progress=progress_callback(multi, 0, 100), on_stage=on_stage, progress_per_stage=True,
-                           overwrite=True, scheduler=scheduler, tile_m=strip_m)
+                           overwrite=True, scheduler=scheduler, tile_m=strip_m,
+                           worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context))
         for msg in result.messages:
             feedback.pushInfo(msg)
         s = result.summary

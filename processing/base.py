@@ -6,7 +6,8 @@ from qgis.PyQt.QtGui import QIcon
 from ..core.deps import install_hint, missing_dependencies
 from .provider import ICON_PATH
 
-__all__ = ["UrbanGroundAlgorithm", "core_call", "progress_callback"]
+__all__ = ["UrbanGroundAlgorithm", "core_call", "progress_callback", "strip_parameters",
+           "read_strip_parameters", "worker_parameter"]
 
 
 class UrbanGroundAlgorithm(QgsProcessingAlgorithm):
@@ -102,3 +103,13 @@ def read_strip_parameters(alg, parameters, context, strip_key, scheduler_key):
         raise QgsProcessingException(alg.tr("Inside QGIS give the address of a running Dask scheduler "
                                             "(tcp://host:8786); 'local' works from the command line."))
     return (width if width > 0 else None), scheduler
+
+
+def worker_parameter(alg, key):
+    """Advanced switch: run the classification in a separate process (on by default)."""
+    from qgis.core import QgsProcessingParameterBoolean, QgsProcessingParameterDefinition
+
+    p = QgsProcessingParameterBoolean(key, alg.tr("Classify in a separate process (a crash of a native "
+                                                  "library then cannot close QGIS)"), defaultValue=True)
+    p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+    return p

@@ -6,7 +6,8 @@ from qgis.core import (QgsProcessing, QgsProcessingException, QgsProcessingOutpu
                        QgsProcessingParameterFeatureSource, QgsProcessingParameterFile,
                        QgsProcessingParameterFileDestination, QgsProcessingParameterNumber)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
+from .base import (UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters,
+                   worker_parameter)
 
 __all__ = ["ClassifyAlgorithm"]
 
@@ -42,6 +43,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
     CONFIG = "CONFIG"
     STRIP_WIDTH = "STRIP_WIDTH"
     SCHEDULER = "SCHEDULER"
+    SEPARATE_PROCESS = "SEPARATE_PROCESS"
     OUTPUT = "OUTPUT"
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy",)
     GROUP = ("classification", "Classification")
@@ -70,7 +72,10 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             "the file strip by strip with 5 m of context on each side and stitches the regions across the "
             "borders, so memory is set by the strip, not the file. A Dask scheduler address "
             "(tcp://host:8786) classifies the strips on that cluster; its workers need Urban Ground and must "
-            "see the output folder.")
+            "see the output folder.\n\n"
+            "The classification runs in a separate Python process by default (advanced): if a native library "
+            "crashes there, the algorithm fails with a message, the partial output is removed and QGIS keeps "
+            "running.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         from ..core.classify.params import ClassifierParams
@@ -101,6 +106,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(p)
         for p in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
             self.addParameter(p)
+        self.addParameter(worker_parameter(self, self.SEPARATE_PROCESS))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("Classified point cloud"), fileFilter="LAZ (*.laz);;LAS (*.las)"))
         self.addOutput(QgsProcessingOutputNumber("POINT_COUNT", self.tr("Number of points")))
@@ -111,7 +117,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
 
         path = self.parameterAsFile(parameters, self.INPUT, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
-        if not out.lower().endswith((".las", ".laz")):
+        if not os.path.splitext(out)[1]:  # a name typed without extension gets the default one
             out += ".laz"
         defaults = ClassifierParams()
         overrides = {}
@@ -141,6 +147,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
 
         res = core_call(classify_scan, path, out, trajectory=trajectory, params=params, tile_m=strip_m,
                         scheduler=scheduler, progress=progress_callback(feedback),
+                        worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context),
                         on_guard=lambda reason: feedback.pushWarning(self.tr(
                             f"{reason}: classifying it in {DEFAULT_STRIP_M:g} m strips (see the strip width).")))
         for msg in res["messages"]:

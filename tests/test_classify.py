@@ -130,7 +130,7 @@ def test_bad_clouds(case):
         xyz = RNG.uniform(0, 10, (50, 3))
     with pytest.raises(InputError) as err:
         classify_points(xyz)
-    assert {"line": "on a line", "nan": "NaN", "tiny": "at least 100"}[case] in str(err.value)
+    assert {"line": "on one line", "nan": "NaN", "tiny": "at least 100"}[case] in str(err.value)
 
 
 def test_geographic_crs_and_far_trajectory(tmp_path, las_file, small_scene):

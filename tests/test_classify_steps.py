@@ -35,7 +35,7 @@ def test_config_files(tmp_path):
     p = load_params(tmp_path / "a.toml")
     assert p.k_normals == 30 and p.topology is False
     (tmp_path / "b.json").write_text('{"k_normal": 30}')
-    with pytest.raises(InputError, match="Unknown parameter.*k_normal"):
+    with pytest.raises(InputError, match="unknown parameter.*k_normal"):
         load_params(tmp_path / "b.json")
     (tmp_path / "c.json").write_text('{"segment_distance_m": -1}')
     with pytest.raises(InputError, match="segment_distance_m = -1.0 is out of range"):

@@ -13,6 +13,8 @@ import dataclasses
 import logging
 import time
 
+import os
+
 import numpy as np
 
 from .. import classes as C
@@ -81,22 +83,35 @@ class _Stages:
             self.name = None
 
 
-def _check_cloud(xyz):
+def _check_cloud(xyz, source="The cloud"):
+    """Refuse clouds the pipeline cannot classify, with a message that names *source*."""
     if xyz.ndim != 2 or xyz.shape[1] != 3:
         raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
-    if len(xyz) < 100:
-        raise InputError(f"The cloud has {len(xyz)} points; the classifier needs at least 100.")
+    n = len(xyz)
+    if n < 100:
+        raise InputError(f"{source} has {n} point{'' if n == 1 else 's'}; the classifier needs at least 100 "
+                         f"(give the whole scan, not a sample of it).")
     finite = np.isfinite(xyz).all(axis=1)
     if not finite.all():
-        raise InputError(f"The cloud has {int((~finite).sum())} points with NaN or infinite coordinates; "
+        raise InputError(f"{source} has {int((~finite).sum())} points with NaN or infinite coordinates; "
                          f"remove them (for example with PDAL's filters.range) and try again.")
     extent = np.ptp(xyz, axis=0)
-    if extent[0] < 1e-6 or extent[1] < 1e-6:
-        raise InputError("All points lie on a line or at one place (no extent in x or y); "
-                         "this is not a street scan.")
+    if extent.max() < 1e-6:
+        raise InputError(f"{source}: all {n} points are at one place; this is not a street scan.")
+    # singular values of the centred cloud: rank 1 is a line; a degenerate x-y footprint
+    # (a wall, or a line seen from above) has no ground to classify
+    sample = xyz[:: max(1, n // 100_000)]
+    centred = sample - sample.mean(axis=0)
+    sv = np.linalg.svd(centred, compute_uv=False) / np.sqrt(len(sample))
+    if sv[1] < 1e-3:
+        raise InputError(f"{source}: all points lie on one line; this is not a street scan.")
+    sv_xy = np.linalg.svd(centred[:, :2], compute_uv=False) / np.sqrt(len(sample))
+    if sv_xy[1] < 1e-3:
+        raise InputError(f"{source}: seen from above the points have no area (they lie on one vertical "
+                         f"plane); a street scan needs ground to classify.")
 
 
-def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
+def classify_points(xyz, trajectory_xyz=None, params=None, progress=None, source="The cloud"):
     """Classify a street cloud.
 
     The points are processed in Z-order (geometry.spatial_order, for memory locality)
@@ -112,6 +127,8 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     params : ClassifierParams, optional
     progress : callable(float), optional
         Fraction done, 0-1; may raise ``Cancelled``.
+    source : str
+        How error messages name the cloud (for example ``"Input 'scan.laz'"``).
 
     Returns
     -------
@@ -121,9 +138,9 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
 
     params = (params or ClassifierParams()).validate()
     xyz = np.asarray(xyz, dtype=np.float64)
-    _check_cloud(xyz)
+    _check_cloud(xyz, source)
     order = spatial_order(xyz[:, :2])
-    res = _classify_ordered(xyz[order], trajectory_xyz, params, progress)
+    res = _classify_ordered(xyz[order], trajectory_xyz, params, progress, source)
     for name in ("classification", "region"):
         arr = getattr(res, name)
         back = np.empty_like(arr)
@@ -132,7 +149,7 @@ def classify_points(xyz, trajectory_xyz=None, params=None, progress=None):
     return res
 
 
-def _classify_ordered(xyz, trajectory_xyz, params, progress):
+def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud"):
     """classify_points on points already in Z-order."""
     from . import geometric, refine, segmentation as seg, topology
     from .normals import knn, pca_normals
@@ -190,13 +207,14 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress):
         traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
         ground = refine.regions_under_trajectory(xyz, labels, horizontal, trajectory_xyz, params.trajectory_radius_m)
         if len(ground) == 0:
-            raise InputError("No horizontal surface lies under the trajectory: it is probably in another CRS "
-                             "or belongs to another scan; check it, or run without a trajectory.")
+            raise InputError(f"{source}: no horizontal surface lies under the trajectory: it is probably in "
+                             f"another CRS or belongs to another scan; check it, or run without a trajectory.")
     else:
         traj_xy = None
         cand = np.flatnonzero(horizontal)
         if len(cand) == 0:
-            raise InputError("The cloud has no horizontal surface to take as the road.")
+            raise InputError(f"{source} has no horizontal surface to take as the road; a street scan needs "
+                             f"ground (check that z is up and in metres).")
         ground = cand[np.argsort(-count_r[cand])[:1]]
         messages.append(f"no trajectory: took the largest horizontal surface ({int(count_r[ground[0]])} points) "
                         f"as the ground under the vehicle")
@@ -343,8 +361,8 @@ def _stairs_from_levels(xyz, cls, labels, params):
     cls[found.riser] = C.RISER
     on = found.stair >= 0
     labels[on] = labels.max() + 1 + found.stair[on]
-    return cls, labels, (f"stairs: {found.n_stairs} found in the height map "
-                         f"({', '.join(str(k) for k in found.risers_per_stair)} riser contacts); "
+    contacts = f" ({', '.join(str(k) for k in found.risers_per_stair)} riser contacts)" if found.n_stairs else ""
+    return cls, labels, (f"stairs: {found.n_stairs} found in the height map{contacts}; "
                          f"{int(found.tread.sum())} tread and {int(found.riser.sum())} riser points")
 
 
@@ -476,14 +494,16 @@ def classify_cloud(cloud, trajectory=None, params=None, progress=None):
         lo, hi = cloud.xyz.min(axis=0), cloud.xyz.max(axis=0)
         inside = (local[:, 0] > lo[0] - 50) & (local[:, 0] < hi[0] + 50) & (local[:, 1] > lo[1] - 50) & (local[:, 1] < hi[1] + 50)
         if not inside.any():
-            raise InputError("The trajectory lies outside the cloud (more than 50 m from its extent): it is "
-                             "probably in another CRS or belongs to another scan.")
+            what = f"Trajectory '{trajectory}'" if not isinstance(trajectory, Trajectory) else "The trajectory"
+            raise InputError(f"{what} lies outside the cloud '{cloud.path}' (no position within 50 m of its "
+                             f"extent): it is probably in another CRS or belongs to another scan; give the "
+                             f"trajectory of this scan in the cloud's CRS.")
         # the whole trajectory, not the part near this cloud: stations along it (and the
         # 1 m bins of the curb profiles) are then the same in every tile of a survey
         traj_local = local
     else:
         traj_local = None
-    result = classify_points(cloud.xyz, traj_local, params, progress)
+    result = classify_points(cloud.xyz, traj_local, params, progress, source=f"Input '{cloud.path}'")
     for msg in result.messages:
         log.info("%s", msg)
     return result
@@ -496,6 +516,10 @@ def classify_file(input_path, output_path, trajectory=None, params=None, progres
     """
     from ..io import check_output_path, read_cloud, write_classified
 
+    from ..errors import OutputError
+
+    if not os.fspath(output_path).lower().endswith((".las", ".laz")):  # found now, not after the work
+        raise OutputError(f"Output '{output_path}' must end in .las or .laz.")
     check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
     cloud = read_cloud(input_path)
     result = classify_cloud(cloud, trajectory, params, progress)

@@ -158,50 +158,52 @@ class ClassifierParams:
     def validate(self):
         """Raise :class:`InputError` naming the first out-of-range parameter."""
         checks = {
-            "k_normals": 3 <= self.k_normals <= 500,
-            "k_variance": 3 <= self.k_variance <= 1000,
-            "segment_normal_threshold_rad": 0 < self.segment_normal_threshold_rad < math.pi / 2,
-            "merge_normal_threshold_rad": 0 < self.merge_normal_threshold_rad < math.pi / 2,
-            "segment_distance_m": 0 < self.segment_distance_m <= 5,
-            "min_region_points": 1 <= self.min_region_points <= 1_000_000,
-            "coplanar_min_points": 1 <= self.coplanar_min_points <= 1_000_000,
-            "split_radius_m": 0 < self.split_radius_m <= 5,
-            "adjacency_max_distance_m": 0 < self.adjacency_max_distance_m <= 5,
-            "coplanar_height_step_m": 0 < self.coplanar_height_step_m <= 5,
-            "coplanar_pixel_m": 0.01 <= self.coplanar_pixel_m <= 2,
-            "variance_threshold": 0 < self.variance_threshold < 1,
-            "seed_max_residual": 0 < self.seed_max_residual <= 1 / 3,
-            "trajectory_radius_m": 0 < self.trajectory_radius_m <= 20,
-            "horizontal_max_tilt_deg": 0 < self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg,
-            "vertical_min_tilt_deg": self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg <= 90,
-            "max_step_height_m": 0 < self.max_step_height_m <= 2,
-            "height_stretch_m": 0.05 <= self.height_stretch_m <= 20,
-            "passage_width_m": 0 < self.passage_width_m <= 20,
-            "width_pixel_m": 0.01 <= self.width_pixel_m <= 2,
-            "fragment_max_distance_m": 0 <= self.fragment_max_distance_m <= 5,
-            "min_curb_height_m": 0.005 <= self.min_curb_height_m <= 0.3,
-            "curb_band_m": 0.01 <= self.curb_band_m <= 1,
-            "curb_face_band_m": 0.005 <= self.curb_face_band_m <= 1,
-            "walk_fragment_level_m": 0.0 < self.walk_fragment_level_m <= 0.5,
-            "walk_fragment_min_area_m2": 0.0 <= self.walk_fragment_min_area_m2,
-            "walk_fragment_max_height_m": 0.0 < self.walk_fragment_max_height_m <= 10,
-            "normal_radius_m": 0.01 <= self.normal_radius_m <= 5,
-            "ramp_min_slope": 0 < self.ramp_min_slope < self.ramp_max_slope,
-            "ramp_max_slope": self.ramp_min_slope < self.ramp_max_slope <= 1,
-            "ramp_min_rise_m": 0 <= self.ramp_min_rise_m <= 10,
-            "merge_max_offset_m": 0 < self.merge_max_offset_m <= 5,
-            "stair_cell_m": 0.02 <= self.stair_cell_m <= 1,
-            "stair_level_tolerance_m": 0 < self.stair_level_tolerance_m < self.stair_riser_min_m,
-            "stair_riser_min_m": self.stair_level_tolerance_m < self.stair_riser_min_m < self.stair_riser_max_m,
-            "stair_riser_max_m": self.stair_riser_min_m < self.stair_riser_max_m <= 1,
-            "stair_landing_max_m": 0.1 <= self.stair_landing_max_m <= 20,
-            "stair_porch_max_area_m2": 0 <= self.stair_porch_max_area_m2 <= 1000,
-            "stair_min_width_m": 0.1 <= self.stair_min_width_m <= 20,
+            "k_normals": (3 <= self.k_normals <= 500, "3 <= k_normals <= 500"),
+            "k_variance": (3 <= self.k_variance <= 1000, "3 <= k_variance <= 1000"),
+            "segment_normal_threshold_rad": (0 < self.segment_normal_threshold_rad < math.pi / 2, "0 < segment_normal_threshold_rad < pi/2"),
+            "merge_normal_threshold_rad": (0 < self.merge_normal_threshold_rad < math.pi / 2, "0 < merge_normal_threshold_rad < pi/2"),
+            "segment_distance_m": (0 < self.segment_distance_m <= 5, "0 < segment_distance_m <= 5"),
+            "min_region_points": (1 <= self.min_region_points <= 1_000_000, "1 <= min_region_points <= 1_000_000"),
+            "coplanar_min_points": (1 <= self.coplanar_min_points <= 1_000_000, "1 <= coplanar_min_points <= 1_000_000"),
+            "split_radius_m": (0 < self.split_radius_m <= 5, "0 < split_radius_m <= 5"),
+            "adjacency_max_distance_m": (0 < self.adjacency_max_distance_m <= 5, "0 < adjacency_max_distance_m <= 5"),
+            "coplanar_height_step_m": (0 < self.coplanar_height_step_m <= 5, "0 < coplanar_height_step_m <= 5"),
+            "coplanar_pixel_m": (0.01 <= self.coplanar_pixel_m <= 2, "0.01 <= coplanar_pixel_m <= 2"),
+            "variance_threshold": (0 < self.variance_threshold < 1, "0 < variance_threshold < 1"),
+            "seed_max_residual": (0 < self.seed_max_residual <= 1 / 3, "0 < seed_max_residual <= 1/3"),
+            "trajectory_radius_m": (0 < self.trajectory_radius_m <= 20, "0 < trajectory_radius_m <= 20"),
+            "horizontal_max_tilt_deg": (0 < self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg, "0 < horizontal_max_tilt_deg < vertical_min_tilt_deg"),
+            "vertical_min_tilt_deg": (self.horizontal_max_tilt_deg < self.vertical_min_tilt_deg <= 90, "horizontal_max_tilt_deg < vertical_min_tilt_deg <= 90"),
+            "max_step_height_m": (0 < self.max_step_height_m <= 2, "0 < max_step_height_m <= 2"),
+            "height_stretch_m": (0.05 <= self.height_stretch_m <= 20, "0.05 <= height_stretch_m <= 20"),
+            "passage_width_m": (0 < self.passage_width_m <= 20, "0 < passage_width_m <= 20"),
+            "width_pixel_m": (0.01 <= self.width_pixel_m <= 2, "0.01 <= width_pixel_m <= 2"),
+            "fragment_max_distance_m": (0 <= self.fragment_max_distance_m <= 5, "0 <= fragment_max_distance_m <= 5"),
+            "min_curb_height_m": (0.005 <= self.min_curb_height_m <= 0.3, "0.005 <= min_curb_height_m <= 0.3"),
+            "curb_band_m": (0.01 <= self.curb_band_m <= 1, "0.01 <= curb_band_m <= 1"),
+            "curb_face_band_m": (0.005 <= self.curb_face_band_m <= 1, "0.005 <= curb_face_band_m <= 1"),
+            "walk_fragment_level_m": (0.0 < self.walk_fragment_level_m <= 0.5, "0.0 < walk_fragment_level_m <= 0.5"),
+            "walk_fragment_min_area_m2": (0.0 <= self.walk_fragment_min_area_m2, "0.0 <= walk_fragment_min_area_m2"),
+            "walk_fragment_max_height_m": (0.0 < self.walk_fragment_max_height_m <= 10, "0.0 < walk_fragment_max_height_m <= 10"),
+            "normal_radius_m": (0.01 <= self.normal_radius_m <= 5, "0.01 <= normal_radius_m <= 5"),
+            "ramp_min_slope": (0 < self.ramp_min_slope < self.ramp_max_slope, "0 < ramp_min_slope < ramp_max_slope"),
+            "ramp_max_slope": (self.ramp_min_slope < self.ramp_max_slope <= 1, "ramp_min_slope < ramp_max_slope <= 1"),
+            "ramp_min_rise_m": (0 <= self.ramp_min_rise_m <= 10, "0 <= ramp_min_rise_m <= 10"),
+            "merge_max_offset_m": (0 < self.merge_max_offset_m <= 5, "0 < merge_max_offset_m <= 5"),
+            "stair_cell_m": (0.02 <= self.stair_cell_m <= 1, "0.02 <= stair_cell_m <= 1"),
+            "stair_level_tolerance_m": (0 < self.stair_level_tolerance_m < self.stair_riser_min_m, "0 < stair_level_tolerance_m < stair_riser_min_m"),
+            "stair_riser_min_m": (self.stair_level_tolerance_m < self.stair_riser_min_m < self.stair_riser_max_m, "stair_level_tolerance_m < stair_riser_min_m < stair_riser_max_m"),
+            "stair_riser_max_m": (self.stair_riser_min_m < self.stair_riser_max_m <= 1, "stair_riser_min_m < stair_riser_max_m <= 1"),
+            "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
+            "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
+            "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
         }
-        for name, ok in checks.items():
+        for name, (ok, rule) in checks.items():
             if not ok:
-                raise InputError(f"Parameter {name} = {getattr(self, name)} is out of range; "
+                err = InputError(f"Parameter {name} = {getattr(self, name)} is out of range (it needs {rule}); "
                                  f"see 'python -m urban_ground classify --help-params'.")
+                err.param = name
+                raise err
         if self.graph_library and not os.path.isfile(self.graph_library):
             raise InputError(f"Graph library '{self.graph_library}' does not exist.")
         return self
@@ -250,12 +252,18 @@ def load_params(path=None, **overrides):
                 values.update(val)
             else:
                 values[key] = val
+    from_file = set(values)
     values.update({k: v for k, v in overrides.items() if v is not None})
+    where = f"Config file '{path}': " if path else ""
     fields = {f.name: f for f in dataclasses.fields(ClassifierParams)}
     unknown = sorted(set(values) - set(fields))
     if unknown:
-        raise InputError(f"Unknown parameter(s) {', '.join(unknown)}"
-                         f"{' in ' + repr(path) if path else ''}; known: {', '.join(fields)}.")
+        import difflib
+
+        hints = [f"{u} (did you mean {close[0]}?)" if (close := difflib.get_close_matches(u, fields, 1)) else u
+                 for u in unknown]
+        raise InputError(f"{where}unknown parameter(s) {', '.join(hints)}; 'python -m urban_ground classify "
+                         f"--help-params' lists the known ones.")
     typed = {}
     for key, val in values.items():
         default = fields[key].default
@@ -273,5 +281,13 @@ def load_params(path=None, **overrides):
             else:
                 typed[key] = str(val)
         except (TypeError, ValueError) as exc:
-            raise InputError(f"Parameter {key} = {val!r} has the wrong type ({exc}).") from exc
-    return ClassifierParams(**typed).validate()
+            raise InputError(f"{where if key in from_file else ''}parameter {key} = {val!r} has the wrong "
+                             f"type ({exc}).") from exc
+    try:
+        return ClassifierParams(**typed).validate()
+    except InputError as exc:
+        name = getattr(exc, "param", None)
+        if where and name in from_file and name not in overrides:
+            text = str(exc)
+            raise InputError(f"{where}{text[0].lower()}{text[1:]}") from None
+        raise

@@ -34,12 +34,18 @@ def check_output_path(path, inputs=(), overwrite=True):
     folder = os.path.dirname(real) or "."
     if not os.path.isdir(folder):
         raise OutputError(f"Output folder '{folder}' does not exist; create it or choose another.")
-    if not os.access(folder, os.W_OK):
-        raise OutputError(f"Output folder '{folder}' is not writable; choose another.")
+    # the mode bits as well as access(): root may write anywhere, but a folder or file the
+    # user made read-only says "do not write here" to root too
+    if not os.access(folder, os.W_OK) or not os.stat(folder).st_mode & 0o222:
+        raise OutputError(f"Output folder '{folder}' is not writable; choose another or change its permissions.")
     if os.path.isdir(real):
         raise OutputError(f"Output '{path}' is a folder; give a file name.")
-    if os.path.exists(real) and not overwrite:
-        raise OutputError(f"Output '{path}' exists; delete it or allow overwriting.")
+    if os.path.exists(real):
+        if not overwrite:
+            raise OutputError(f"Output '{path}' exists; delete it or allow overwriting.")
+        if not os.access(real, os.W_OK) or not os.stat(real).st_mode & 0o222:
+            raise OutputError(f"Output '{path}' exists and is read-only; choose another name or make it "
+                              f"writable if it may be replaced.")
     return path
 
 

@@ -145,6 +145,41 @@ def _local_xyz(points, header, origin):
     return xyz
 
 
+def _stored_point_count(path, header):
+    """Points an uncompressed LAS file really holds (from its size), or None for LAZ.
+
+    The point records run from ``offset_to_point_data`` to the first EVLR (LAS 1.4) or
+    to the end of the file.
+    """
+    if header.are_points_compressed:
+        return None
+    size = os.path.getsize(path)
+    end = size
+    evlr_start = getattr(header, "start_of_first_evlr", 0) or 0
+    if header.number_of_evlrs and header.offset_to_point_data < evlr_start <= size:
+        end = evlr_start
+    record = header.point_format.size
+    return max(0, end - header.offset_to_point_data) // record
+
+
+def check_header(path, header):
+    """Raise :class:`InputError` when the header contradicts the data or cannot give coordinates.
+
+    A header that claims fewer points than the file stores would make a reader drop the
+    rest silently; one that claims more means the file was cut. A NaN or infinite scale
+    or offset makes every coordinate NaN.
+    """
+    scales, offsets = np.asarray(header.scales, float), np.asarray(header.offsets, float)
+    if not (np.all(np.isfinite(scales)) and np.all(np.isfinite(offsets))) or np.any(scales == 0):
+        raise InputError(f"Input '{path}' has NaN, infinite or zero scale/offset values in its header "
+                         f"(scales {scales.tolist()}, offsets {offsets.tolist()}), so its coordinates are "
+                         f"NaN or infinite; fix the header (for example with las2las) or export it again.")
+    stored = _stored_point_count(path, header)
+    if stored is not None and stored != header.point_count:
+        raise InputError(f"Input '{path}' is truncated or its header is wrong: the header says "
+                         f"{header.point_count} points, the file holds {stored}; copy or export it again.")
+
+
 def read_cloud(path):
     """Read a LAS/LAZ file with every dimension.
 
@@ -166,6 +201,7 @@ def read_cloud(path):
     expected = header.point_count
     if expected == 0:
         raise InputError(f"Input '{path}' holds no points (its header says 0); give a cloud with points.")
+    check_header(path, header)
     try:
         with laspy.open(path) as reader:
             las = reader.read()
@@ -204,6 +240,7 @@ def iter_chunks(path, chunk_points=1_000_000):
     if chunk_points <= 0:
         raise ValueError(f"chunk_points must be > 0, got {chunk_points}")
     path = _check_input_file(path)
+    check_header(path, read_header(path))
     try:
         with laspy.open(path) as reader:
             start = 0
