@@ -28,6 +28,7 @@ import numpy as np
 
 from .errors import InputError, OutputError
 from .io.atomic import atomic_output, check_output_path
+from .io.las import DECODE_ERRORS
 
 __all__ = ["classify_scan", "classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb",
            "too_big_for_memory", "DEFAULT_STRIP_M"]
@@ -125,7 +126,7 @@ def _split(path, work, tile_m, overlap_m, chunk_points, progress):
 
     try:
         reader = laspy.open(path)
-    except (laspy.errors.LaspyException, OSError, ValueError) as exc:
+    except DECODE_ERRORS as exc:
         raise _not_las(path, exc) from exc
     with reader:
         header = reader.header
@@ -162,7 +163,7 @@ def _split(path, work, tile_m, overlap_m, chunk_points, progress):
                 start += len(u)
                 if progress:
                     progress(start / max(total, 1))
-        except (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError) as exc:
+        except DECODE_ERRORS as exc:
             raise InputError(f"Input '{path}' could not be read to the end ({exc}); copy or export it "
                              f"again.") from exc
         finally:
@@ -306,6 +307,8 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
                     start = stop
                     if write:
                         write(start / n)
+                if reader.header.evlrs:
+                    writer.write_evlrs(reader.header.evlrs)
         seconds["write"] = time.perf_counter() - t0
     finally:
         shutil.rmtree(work, ignore_errors=True)

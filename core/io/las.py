@@ -13,6 +13,7 @@ dimension ``region``.
 import dataclasses
 import logging
 import os
+import struct
 
 import laspy
 import numpy as np
@@ -78,6 +79,12 @@ class PointCloud:
         return self.xyz + self.origin
 
 
+#: what laspy and lazrs raise on a damaged file (the fuzzer of tests/test_fuzz.py found the
+#: arithmetic and indexing ones inside laspy's decoding of corrupt headers and VLRs)
+DECODE_ERRORS = (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError, ZeroDivisionError,
+                 OverflowError, IndexError, KeyError, TypeError, struct.error)
+
+
 def _check_input_file(path):
     path = os.fspath(path)
     if not os.path.exists(path):
@@ -97,13 +104,50 @@ def _not_las(path, exc):
                       f"give a LAS 1.2-1.4 or LAZ point cloud.")
 
 
+def _check_raw_header(path):
+    """Check the counts and sizes laspy would trust before it reads VLRs and EVLRs.
+
+    laspy reads ``number_of_vlrs`` records and EVLRs of the stored length; a damaged count
+    (the fuzzer found them) makes it allocate until memory runs out. VLRs lie between the
+    header and the point data, 54 bytes of header each; EVLRs after the points, 60 each,
+    and each EVLR's length must fit in the file (ASPRS LAS 1.4 R15, Tables 3, 15, 19).
+    """
+    size = os.path.getsize(path)
+    with open(path, "rb") as fh:
+        raw = fh.read(375)
+        if len(raw) < 227 or raw[:4] != b"LASF":
+            return  # laspy's own message (not LAS, or too short) is clear
+        version = (raw[24], raw[25])
+        header_size, point_offset, n_vlrs = struct.unpack_from("<HII", raw, 94)
+        damaged = InputError(f"Input '{path}' has a damaged header (its record counts or sizes do not fit the "
+                             f"file's {size} bytes); copy or export it again.")
+        if header_size < 227 or point_offset < header_size or point_offset > size \
+                or n_vlrs * 54 > point_offset - header_size:
+            raise damaged
+        if version >= (1, 4) and len(raw) >= 247:
+            evlr_start, n_evlrs = struct.unpack_from("<QI", raw, 235)
+            if n_evlrs:
+                if evlr_start < point_offset or evlr_start > size or n_evlrs * 60 > size - evlr_start:
+                    raise damaged
+                pos = evlr_start
+                for _ in range(n_evlrs):
+                    fh.seek(pos + 20)
+                    length = fh.read(8)
+                    if len(length) < 8:
+                        raise damaged
+                    pos += 60 + struct.unpack("<Q", length)[0]
+                    if pos > size:
+                        raise damaged
+
+
 def read_header(path):
     """Read only the header of a LAS/LAZ file (cheap: no points are decoded)."""
     path = _check_input_file(path)
+    _check_raw_header(path)
     try:
         with laspy.open(path) as reader:
             return reader.header
-    except (laspy.errors.LaspyException, OSError, ValueError, EOFError) as exc:
+    except DECODE_ERRORS as exc:
         raise _not_las(path, exc) from exc
 
 
@@ -145,6 +189,12 @@ def _local_xyz(points, header, origin):
     return xyz
 
 
+#: largest plausible ratio of decoded point bytes to a LAZ file's size: a million points on
+#: a regular grid compress 2 600-fold; 100 000-fold is a header that lies (a count of 4e9 in
+#: a few kilobytes), which must be refused before laspy allocates memory for it
+_MAX_LAZ_RATIO = 100_000
+
+
 def _stored_point_count(path, header):
     """Points an uncompressed LAS file really holds (from its size), or None for LAZ.
 
@@ -162,6 +212,61 @@ def _stored_point_count(path, header):
     return max(0, end - header.offset_to_point_data) // record
 
 
+def _check_laz_chunk_table(path, header, size):
+    """Refuse a LAZ whose chunk table cannot be right, before lazrs reads it.
+
+    lazrs allocates the table from the count stored in the file and aborts the whole
+    process when that allocation fails (the fuzzer found it: a few flipped bytes, then
+    "memory allocation of 268435456 bytes failed"). The table's offset is the first 8
+    bytes of the point data (or the file's last 8 when it is -1); at it, a version and the
+    number of chunks (LASzip format). Each chunk holds at least one compressed byte, and a
+    fixed chunk size gives the count outright.
+    """
+    damaged = InputError(f"Input '{path}' is a damaged LAZ file (its chunk table is wrong); copy or export "
+                         f"it again.")
+    start = header.offset_to_point_data
+    with open(path, "rb") as fh:
+        fh.seek(start)
+        raw = fh.read(8)
+        if len(raw) < 8:
+            raise damaged
+        (offset,) = struct.unpack("<q", raw)
+        if offset == -1:
+            fh.seek(max(0, size - 8))
+            (offset,) = struct.unpack("<q", fh.read(8))
+        if offset < start + 8 or offset + 8 > size:
+            raise damaged
+        fh.seek(offset)
+        _version, n_chunks = struct.unpack("<II", fh.read(8))
+    chunk_size = None
+    for vlr in header.vlrs:
+        if getattr(vlr, "user_id", "") == "laszip encoded" and getattr(vlr, "record_id", None) == 22204:
+            data = vlr.record_data_bytes() if hasattr(vlr, "record_data_bytes") else b""
+            if len(data) >= 16:
+                (chunk_size,) = struct.unpack_from("<I", data, 12)
+    most = size if chunk_size in (None, 0, 0xFFFFFFFF) else header.point_count // chunk_size + 2
+    if n_chunks > most:
+        raise damaged
+    # the entries (points, bytes) are compressed: let lazrs decode them, then check that
+    # the chunks fit in the file; lazrs would reserve a chunk's stated size and abort
+    laz_vlr = next((v for v in header.vlrs if getattr(v, "record_id", None) == 22204
+                    and getattr(v, "user_id", "") == "laszip encoded"), None)
+    if laz_vlr is None:
+        return
+    try:
+        import lazrs
+
+        with open(path, "rb") as fh:
+            fh.seek(start)
+            table = lazrs.read_chunk_table(fh, lazrs.LazVlr(laz_vlr.record_data_bytes()))
+    except Exception:  # noqa: BLE001 - lazrs raises its own types; the decoder reports it later
+        return
+    if table is None:
+        return
+    if sum(b for _, b in table) > size or any(b < 0 or p < 0 for p, b in table):
+        raise damaged
+
+
 def check_header(path, header):
     """Raise :class:`InputError` when the header contradicts the data or cannot give coordinates.
 
@@ -174,10 +279,29 @@ def check_header(path, header):
         raise InputError(f"Input '{path}' has NaN, infinite or zero scale/offset values in its header "
                          f"(scales {scales.tolist()}, offsets {offsets.tolist()}), so its coordinates are "
                          f"NaN or infinite; fix the header (for example with las2las) or export it again.")
+    record = header.point_format.size
+    if header.are_points_compressed:
+        size = os.path.getsize(path)
+        if header.point_count * record > _MAX_LAZ_RATIO * size:
+            raise InputError(f"Input '{path}' has a damaged header: it says {header.point_count} points, far "
+                             f"more than a LAZ file of {size} bytes can hold; copy or export it again.")
+        _check_laz_chunk_table(path, header, size)
     stored = _stored_point_count(path, header)
     if stored is not None and stored != header.point_count:
         raise InputError(f"Input '{path}' is truncated or its header is wrong: the header says "
                          f"{header.point_count} points, the file holds {stored}; copy or export it again.")
+
+
+def _check_fits_in_memory(path, header):
+    """Refuse to read a cloud whose raw points alone would not fit in the memory left."""
+    from ..stream import available_memory_mb
+
+    need_mb = header.point_count * (header.point_format.size + 24) / 2 ** 20  # records + float64 xyz
+    have_mb = available_memory_mb()
+    if have_mb is not None and need_mb > 0.8 * have_mb:
+        raise InputError(f"Input '{path}' holds {header.point_count} points ({need_mb:.0f} MB to read), more "
+                         f"than the {have_mb:.0f} MB of memory available; classify it in strips "
+                         f"(--tile-m / strip width) instead.")
 
 
 def read_cloud(path):
@@ -202,10 +326,11 @@ def read_cloud(path):
     if expected == 0:
         raise InputError(f"Input '{path}' holds no points (its header says 0); give a cloud with points.")
     check_header(path, header)
+    _check_fits_in_memory(path, header)
     try:
         with laspy.open(path) as reader:
             las = reader.read()
-    except (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError) as exc:
+    except DECODE_ERRORS as exc:
         # the header was fine, so the point data is what is broken
         kind = "LAZ" if header.are_points_compressed else "LAS"
         raise InputError(f"Input '{path}' is a damaged or truncated {kind} file ({exc}); "
@@ -247,7 +372,7 @@ def iter_chunks(path, chunk_points=1_000_000):
             for points in reader.chunk_iterator(chunk_points):
                 yield start, points
                 start += len(points)
-    except (laspy.errors.LaspyException, OSError, ValueError, EOFError, RuntimeError) as exc:
+    except DECODE_ERRORS as exc:
         raise _not_las(path, exc) from exc
 
 
@@ -270,6 +395,9 @@ def _output_header(src, crs_wkt, point_format_id, extra):
     header.uuid = src.uuid
     header.system_identifier = src.system_identifier
     header.generating_software = "Urban Ground"
+    # GPS week time or adjusted standard GPS time: the same numbers mean different instants
+    header.global_encoding.gps_time_type = src.global_encoding.gps_time_type
+    header.global_encoding.synthetic_return_numbers = src.global_encoding.synthetic_return_numbers
     # Carry every VLR but the ones laspy rebuilds (extra bytes) and, for formats 6-10,
     # the GeoTIFF keys, which LAS 1.4 replaces by a WKT record written below.
     geotiff_ids = {34735, 34736, 34737}
@@ -301,7 +429,21 @@ class ClassifiedLayout:
 
     def __init__(self, src_header, crs_wkt, input_has_classes):
         self.src_format = src_header.point_format
+        out_format = OUTPUT_POINT_FORMAT[src_header.point_format.id]
+        standard = set(laspy.PointFormat(out_format).dimension_names)
         src_extra = _extra_params(src_header)
+        # an input extra dimension named like a standard field of the output format (an
+        # "overlap" or "gps_time" extra of a format 0-5 file) is kept under a new name
+        self.extra_names = {}  # input extra dimension -> its name in the output
+        taken = standard | {p.name for p in src_extra}
+        for src_name, p in zip(src_header.point_format.extra_dimension_names, src_extra):
+            if p.name in standard:
+                name = f"{p.name}_extra"
+                while name in taken:
+                    name = f"{name}_extra"
+                taken.add(name)
+                p.name = name
+            self.extra_names[src_name] = p.name
         extra_names = {p.name for p in src_extra}
         extra = list(src_extra)
         self.keep_original = ORIGINAL_CLASS_DIMENSION not in extra_names and bool(input_has_classes)
@@ -312,17 +454,22 @@ class ClassifiedLayout:
         if REGION_DIMENSION not in extra_names:
             extra.append(laspy.ExtraBytesParams(
                 name=REGION_DIMENSION, type=np.int32, description="Urban Ground region id"))
-        self.header = _output_header(src_header, crs_wkt, OUTPUT_POINT_FORMAT[src_header.point_format.id], extra)
+        self.header = _output_header(src_header, crs_wkt, out_format, extra)
 
     def convert(self, src, classification, region):
         """Output records for input records *src* (a LasData or a point record chunk)."""
         n = len(src)
         out = laspy.ScaleAwarePointRecord.zeros(n, header=self.header)
         out_dims = set(self.header.point_format.dimension_names)
-        src_dims = list(self.src_format.dimension_names)
+        src_dims = list(self.src_format.standard_dimension_names)
         for name in src_dims:
             if name in out_dims:
                 out[name] = src[name]
+        # extra bytes as stored: through their scale and offset they would pass float64
+        # and lose 64-bit integers or per-element offsets
+        raw = src.points.array if hasattr(src, "points") else src.array
+        for name, out_name in self.extra_names.items():
+            out.array[out_name] = raw[name]
         if "scan_angle_rank" in src_dims:
             out["scan_angle"] = np.round(np.asarray(src["scan_angle_rank"], dtype=np.float64)
                                          / _SCAN_ANGLE_STEP_DEG).astype(np.int16)
@@ -354,7 +501,10 @@ def write_classified(path, cloud, classification, region, overwrite=True):
     Point formats 0-5 become 6-10 (0, 1 -> 6; 2, 3 -> 7; 4 -> 9; 5 -> 10). Their
     ``scan_angle_rank`` (whole degrees) becomes ``scan_angle`` (0.006 degree steps). The
     input's classification, when it has one, is kept in the extra dimension
-    ``original_classification``. The file appears only once written whole.
+    ``original_classification``. Extra dimensions are copied as stored (raw values, not
+    through their scale and offset); one named like a standard field of the output format
+    (``overlap``, ``gps_time`` of a format 0 file) is kept as ``<name>_extra``. VLRs, EVLRs
+    and the GPS time type are kept. The file appears only once written whole.
     """
     path = os.fspath(path)
     if not path.lower().endswith(_LAS_SUFFIXES):
@@ -374,7 +524,7 @@ def write_classified(path, cloud, classification, region, overwrite=True):
     out = laspy.LasData(layout.header)
     out.points = layout.convert(src, classification, region)
     if getattr(src, "evlrs", None):
-        out.evlrs = list(src.evlrs)
+        out.evlrs = src.evlrs
     with atomic_output(path) as tmp:
         try:
             out.write(tmp, do_compress=path.lower().endswith(".laz"))
