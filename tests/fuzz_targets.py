@@ -162,7 +162,7 @@ def fuzz_trajectory(text):
         return "refused"
     assert len(traj) >= 2 and np.all(np.isfinite(traj.xyz[:, :2]))
     if traj.time is not None:
-        assert np.all(np.diff(traj.time) >= 0) or np.any(np.isnan(traj.time))
+        assert np.all(np.isfinite(traj.time)) and np.all(np.diff(traj.time) >= 0)
     return "read"
 
 

@@ -120,6 +120,8 @@ def read_trajectory_csv(path):
     if not np.all(np.isfinite(xyz[:, :2])):
         raise InputError(f"Trajectory '{path}' has NaN or infinite x/y values; remove those rows.")
     time = col.get("time")
+    if time is not None and not np.all(np.isfinite(time)):
+        raise InputError(f"Trajectory '{path}' has NaN or infinite times; remove those rows.")
     if time is not None:
         order = np.argsort(time, kind="stable")
         xyz, time = xyz[order], time[order]
