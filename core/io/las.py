@@ -222,7 +222,8 @@ def _check_laz_chunk_table(path, header, size):
     number of chunks (LASzip format). Each chunk holds at least one compressed byte, and a
     fixed chunk size gives the count outright.
     """
-    damaged = InputError(f"Input '{path}' is a damaged LAZ file (its chunk table is wrong); copy or export "
+    damaged = InputError(f"Input '{path}' is a damaged or truncated LAZ file (its chunk table is missing "
+                         f"or wrong); copy or export "
                          f"it again.")
     start = header.offset_to_point_data
     with open(path, "rb") as fh:
