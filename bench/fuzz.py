@@ -12,8 +12,10 @@ import argparse
 import collections
 import json
 import os
+import pickle
 import subprocess
 import sys
+import tempfile
 import time
 import traceback
 import warnings
@@ -24,6 +26,8 @@ sys.path.insert(0, os.path.join(ROOT, "tests"))
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 
 import fuzz_targets as F  # noqa: E402
+
+_LAST = os.environ.get("URBAN_GROUND_FUZZ_LAST")
 
 TARGETS = {
     "las": (F.las_mutation(), lambda case: F.fuzz_las(*case)),
@@ -41,6 +45,9 @@ def hunt(name, seconds):
     @settings(max_examples=200, deadline=None, database=None, suppress_health_check=list(HealthCheck))
     @given(strategy)
     def run(case):
+        if _LAST:  # kept on disk: a native abort takes this process, the parent reports the input
+            with open(_LAST, "wb") as fh:
+                pickle.dump(case, fh)
         try:
             outcomes[target(case)] += 1
         except Exception as exc:  # noqa: BLE001 - every other exception is a finding
@@ -58,6 +65,7 @@ def main(argv=None):
     ap.add_argument("--seconds", type=float, default=60.0, help="budget per target (default 60)")
     ap.add_argument("--targets", default=",".join(TARGETS))
     ap.add_argument("--child", help=argparse.SUPPRESS)
+    ap.add_argument("--keep", default=tempfile.gettempdir(), help="folder for inputs that aborted the process")
     args = ap.parse_args(argv)
     warnings.filterwarnings("ignore")
     import logging
@@ -73,12 +81,14 @@ def main(argv=None):
         outcomes, failures, aborts = collections.Counter(), [], 0
         while time.monotonic() - t0 < args.seconds:
             left = max(5.0, args.seconds - (time.monotonic() - t0))
+            last = os.path.join(args.keep, f"{name}_abort_{aborts + 1}.pickle")
             proc = subprocess.run([sys.executable, "-P", __file__, "--child", name, "--seconds", str(left)],
-                                  capture_output=True, text=True)
+                                  capture_output=True, text=True, env=dict(os.environ, URBAN_GROUND_FUZZ_LAST=last))
             if proc.returncode != 0:  # killed by a native abort (lazrs: "memory allocation ... failed")
                 aborts += 1
                 lines = [ln for ln in proc.stderr.splitlines() if "memory allocation" in ln or "panicked" in ln]
-                failures.append(f"worker process died (code {proc.returncode}): {lines[0] if lines else '?'}")
+                failures.append(f"worker process died (code {proc.returncode}): {lines[0] if lines else '?'}; "
+                                f"input kept in {last}")
                 continue
             res = json.loads(proc.stdout.strip().splitlines()[-1])
             outcomes.update(res["outcomes"])

@@ -271,6 +271,13 @@ def _patched(name, *patches):
     return name, bytes(data)
 
 
+def _patched_vlr_chunk_size(name, chunk_size):
+    data = bytearray(_seeds()[name])
+    at = bytes(data).index(b"laszip encoded")  # VLR header: user id at 2, record data at 54
+    struct.pack_into("<I", data, at - 2 + 54 + 12, chunk_size)
+    return name, bytes(data)
+
+
 def _huge_evlr(name):
     data = bytearray(_seeds()[name])
     evlr = struct.pack("<H16sHQ32s", 0, b"x", 1, 2 ** 62, b"d")
@@ -287,6 +294,8 @@ REGRESSIONS = {
     "vlr_count": lambda: _patched("f1.las", (100, "<I", 0xFFFFFFFF)),
     # an EVLR of 2**62 bytes
     "evlr_length": lambda: _huge_evlr("f6.las"),
+    # lazrs reserved one chunk of 3.2e9 points (126 GB) and aborted: LASzip VLR chunk size
+    "laz_chunk_size": lambda: _patched_vlr_chunk_size("f7.laz", 3168319825),
     # a point count far beyond what the file holds
     "laz_point_count": lambda: _patched("f3.laz", (107, "<I", 0xFFFFFFFF)),
     # a point record length of 0: ZeroDivisionError inside laspy

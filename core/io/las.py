@@ -245,6 +245,8 @@ def _check_laz_chunk_table(path, header, size):
             data = vlr.record_data_bytes() if hasattr(vlr, "record_data_bytes") else b""
             if len(data) >= 16:
                 (chunk_size,) = struct.unpack_from("<I", data, 12)
+    if chunk_size not in (None, 0, 0xFFFFFFFF) and chunk_size > max(header.point_count, 1_000_000):
+        raise damaged  # lazrs reserves a whole chunk's points up front (found: 3.2e9 x 40 bytes)
     most = size if chunk_size in (None, 0, 0xFFFFFFFF) else header.point_count // chunk_size + 2
     if n_chunks > most:
         raise damaged
@@ -265,6 +267,12 @@ def _check_laz_chunk_table(path, header, size):
     if table is None:
         return
     if sum(b for _, b in table) > size or any(b < 0 or p < 0 for p, b in table):
+        raise damaged
+    # lazrs sizes each chunk's output from the table's point counts: with variable chunks
+    # they must add up to the header's count, with fixed ones each is the chunk size
+    fixed = chunk_size not in (None, 0, 0xFFFFFFFF)
+    if (fixed and any(p > chunk_size for p, _ in table)) or \
+            (not fixed and sum(p for p, _ in table) != header.point_count):
         raise damaged
 
 
@@ -342,6 +350,10 @@ def read_cloud(path):
                          f"copy or export it again.")
     origin = _local_origin(las.header)
     xyz = _local_xyz(las.points, las.header, origin)
+    if not np.all(np.isfinite(xyz)):  # finite scale and offset can still overflow (found by fuzzing)
+        raise InputError(f"Input '{path}' has coordinates that are not finite numbers (scales "
+                         f"{np.asarray(las.header.scales).tolist()}, offsets {np.asarray(las.header.offsets).tolist()}); "
+                         f"fix the header (for example with las2las) or export it again.")
     return PointCloud(las=las, origin=origin, xyz=xyz, crs_wkt=_header_crs_wkt(las.header, path),
                       path=path)
 
