@@ -42,3 +42,11 @@ def test_config_reader(case):
 def test_regressions(name):
     """Files the fuzzer found crashing the readers are refused with an InputError."""
     assert F.fuzz_las(*F.REGRESSIONS[name]()) == "refused"
+
+
+@pytest.mark.parametrize("text", ['{"min_region_points": Infinity}', '{"split_radius_m": NaN}',
+                                  '{"walk_fragment_min_area_m2": Infinity}', '{"k_normals": 1e400}'])
+def test_config_regressions(text):
+    """Config values bench/fuzz.py found crashing load_params (OverflowError) or slipping
+    through (an infinite area) are refused with an InputError."""
+    assert F.fuzz_config("config.json", text) == "refused"

@@ -277,10 +277,12 @@ def load_params(path=None, **overrides):
                     raise ValueError("expected a whole number")
                 typed[key] = int(val)
             elif isinstance(default, float):
+                if isinstance(val, bool) or not math.isfinite(float(val)):
+                    raise ValueError("expected a finite number")
                 typed[key] = float(val)
             else:
                 typed[key] = str(val)
-        except (TypeError, ValueError) as exc:
+        except (TypeError, ValueError, OverflowError) as exc:
             raise InputError(f"{where if key in from_file else ''}parameter {key} = {val!r} has the wrong "
                              f"type ({exc}).") from exc
     try:
