@@ -97,7 +97,7 @@ def _cmd_classify(args):
 
     res = classify_scan(args.input, args.output, trajectory=args.trajectory, params=params, tile_m=args.tile_m,
                         overlap_m=args.overlap_m, scheduler=args.scheduler, progress=_Progress("classifying"),
-                        on_guard=guard)
+                        on_guard=guard, overwrite=args.overwrite)
     for msg in res["messages"]:
         print(f"note: {msg}", file=sys.stderr)
     _print_counts(res["class_counts"], res["points"], res["seconds"], args.output,
@@ -132,13 +132,17 @@ def _cmd_extract(args):
     from .core.features import LAYERS, extract_file
     from .core.features.osm import export_osm
 
+    if args.osm:  # refused now, not after the extraction
+        from .core.io import check_output_path
+
+        check_output_path(args.osm, inputs=[args.input], overwrite=args.overwrite)
     layers, std, crs_wkt = extract_file(args.input, args.output, standard=args.standard,
-                                        progress=_Progress("extracting"))
+                                        progress=_Progress("extracting"), overwrite=args.overwrite)
     print(f"Accessibility layers ({std.name}) -> {os.path.abspath(args.output)}")
     for name in LAYERS:
         print(f"  {name:10s} {len(layers.get(name, [])):5d}")
     if args.osm:
-        n = export_osm(layers, crs_wkt, args.osm)
+        n = export_osm(layers, crs_wkt, args.osm, overwrite=args.overwrite)
         print(f"OSM-tagged GeoJSON ({n} features) -> {os.path.abspath(args.osm)}")
     return 0
 
@@ -238,6 +242,7 @@ def build_parser():
                                         "the road is found from the scan alone")
     p.add_argument("--output", help="classified LAS/LAZ to write (never the input)")
     p.add_argument("--config", help="JSON or TOML file of parameters (see --help-params)")
+    p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists (else it is refused)")
     p.add_argument("--geometry-only", action="store_true",
                    help="skip the topological verification (the paper's ablation, Fig. 16)")
     p.add_argument("--help-params", action="store_true", help="list every parameter with its default's source")
@@ -270,6 +275,7 @@ def build_parser():
     p.add_argument("--standard", default="iso21542",
                    help="standard profile: iso21542 (default), ada2010, es-tma851, or a path to your own JSON")
     p.add_argument("--osm", help="also write an OSM/OpenSidewalks-tagged GeoJSON (EPSG:4326) here")
+    p.add_argument("--overwrite", action="store_true", help="replace the outputs if they exist (else refused)")
     p.set_defaults(func=_cmd_extract)
 
     p = sub.add_parser("audit", help="the whole audit: classify, extract the layers, map the barriers, write "

@@ -62,12 +62,20 @@ def test_huge_coordinates_classify_like_the_original(base_scan, tmp_path):
 # ---- native crashes: the classifier in a worker process --------------------------------
 
 def _children():
-    """Pids of this process's live children (the worker)."""
+    """Pids of this process's live worker children (other tests may leave Dask helpers)."""
     pids = []
     for tid in os.listdir(f"/proc/{os.getpid()}/task"):
         with open(f"/proc/{os.getpid()}/task/{tid}/children") as fh:
             pids += [int(p) for p in fh.read().split()]
-    return pids
+    workers = []
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as fh:
+                if b"urban_ground.core.worker" in fh.read():
+                    workers.append(pid)
+        except OSError:
+            pass
+    return workers
 
 
 def _killer(sig, at=0.15):
@@ -163,3 +171,36 @@ def test_cancel_stops_the_worker_and_leaves_nothing(qgis_app, base_scan, tmp_pat
         processing.run("urbanground:classify", {"INPUT": base_scan["laz"], "OUTPUT": str(out), "STRIP_WIDTH": 12.0},
                        feedback=CancellingFeedback())
     assert _files(tmp_path) == [] and _children() == []
+
+
+# ---- re-running over existing outputs ---------------------------------------------------
+
+def test_cli_refuses_an_existing_output_unless_asked(base_scan, tmp_path, cli):
+    out = tmp_path / "classified.laz"
+    first = cli("classify", base_scan["laz"], "--trajectory", base_scan["trajectory"], "--output", out)
+    assert first.returncode == 0, first.stderr
+    before = out.read_bytes()
+    again = cli("classify", base_scan["laz"], "--output", out)
+    assert again.returncode == 2 and "exists" in again.stderr and "--overwrite" in again.stderr
+    assert "Traceback" not in again.stderr and out.read_bytes() == before
+    gpkg = tmp_path / "layers.gpkg"
+    assert cli("extract", out, "--output", gpkg).returncode == 0
+    layers_before = gpkg.read_bytes()
+    refused = cli("extract", out, "--output", gpkg)
+    assert refused.returncode == 2 and "--overwrite" in refused.stderr and gpkg.read_bytes() == layers_before
+    replaced = cli("classify", base_scan["laz"], "--output", out, "--overwrite")
+    assert replaced.returncode == 0, replaced.stderr
+    assert len(laspy.read(out).points) == len(laspy.read(base_scan["laz"]).points)
+    assert sorted(os.listdir(tmp_path)) == ["classified.laz", "layers.gpkg"]
+
+
+def test_processing_replaces_an_existing_output_as_qgis_does(qgis_app, base_scan, tmp_path):
+    """Processing's convention: the file dialog asked; the algorithm replaces, atomically."""
+    import processing
+
+    out = tmp_path / "classified.laz"
+    out.write_bytes(b"an older result")
+    res = processing.run("urbanground:classify", {"INPUT": base_scan["laz"], "OUTPUT": str(out),
+                                                   "SEPARATE_PROCESS": False})
+    assert res["POINT_COUNT"] == len(laspy.read(out).points)
+    assert os.listdir(tmp_path) == ["classified.laz"]

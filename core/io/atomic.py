@@ -41,11 +41,12 @@ def check_output_path(path, inputs=(), overwrite=True):
     if os.path.isdir(real):
         raise OutputError(f"Output '{path}' is a folder; give a file name.")
     if os.path.exists(real):
-        if not overwrite:
-            raise OutputError(f"Output '{path}' exists; delete it or allow overwriting.")
         if not os.access(real, os.W_OK) or not os.stat(real).st_mode & 0o222:
             raise OutputError(f"Output '{path}' exists and is read-only; choose another name or make it "
                               f"writable if it may be replaced.")
+        if not overwrite:
+            raise OutputError(f"Output '{path}' exists; choose another name, delete it, or allow overwriting "
+                              f"(--overwrite).")
     return path
 
 
