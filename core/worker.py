@@ -155,14 +155,16 @@ def run_in_worker(func, kwargs, progress=None, callbacks=None, cleanup=(), what=
     with os.fdopen(fd, "wb") as log:
         proc = subprocess.Popen([worker_python(), "-P", "-m", "urban_ground.core.worker"], stdin=subprocess.PIPE,
                                 stdout=subprocess.PIPE, stderr=log, env=_child_env(), cwd="/")
-    ok = False
+    crashed = False
     try:
-        proc.stdin.write(job)
-        proc.stdin.close()
-        result = _serve(proc, progress, callbacks, what, log_path)
-        ok = True
-        return result
-    except BaseException:
+        try:
+            proc.stdin.write(job)
+            proc.stdin.close()
+        except BrokenPipeError:  # the worker died at start-up: _serve reports how
+            pass
+        return _serve(proc, progress, callbacks, what, log_path)
+    except BaseException as exc:
+        crashed = isinstance(exc, WorkerCrashed)
         _stop(proc)
         _remove_left(cleanup, started)
         raise
@@ -170,15 +172,8 @@ def run_in_worker(func, kwargs, progress=None, callbacks=None, cleanup=(), what=
         if proc.poll() is None:
             _stop(proc)
         proc.stdout.close()
-        if ok or not _worth_keeping(log_path):
+        if not crashed:  # the log is named in a crash's message; otherwise it has served
             os.remove(log_path)
-
-
-def _worth_keeping(log_path):
-    try:
-        return os.path.getsize(log_path) > 0
-    except OSError:
-        return False
 
 
 def _stop(proc):

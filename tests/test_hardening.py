@@ -204,3 +204,16 @@ def test_processing_replaces_an_existing_output_as_qgis_does(qgis_app, base_scan
                                                    "SEPARATE_PROCESS": False})
     assert res["POINT_COUNT"] == len(laspy.read(out).points)
     assert os.listdir(tmp_path) == ["classified.laz"]
+
+
+def test_a_worker_that_cannot_start_is_a_clear_error(base_scan, tmp_path, monkeypatch):
+    from urban_ground.core.errors import WorkerCrashed
+    from urban_ground.core.stream import classify_scan
+
+    monkeypatch.setenv("URBAN_GROUND_PYTHON", "/bin/false")
+    with pytest.raises(WorkerCrashed, match="exited with code 1 before finishing") as err:
+        classify_scan(base_scan["laz"], tmp_path / "out.laz", worker=True)
+    assert os.listdir(tmp_path) == []
+    log = str(err.value).rsplit("log: ", 1)[1]
+    assert os.path.isfile(log)  # the message names a log that exists
+    os.remove(log)
