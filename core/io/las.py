@@ -141,14 +141,17 @@ def _check_raw_header(path):
 
 
 def read_header(path):
-    """Read only the header of a LAS/LAZ file (cheap: no points are decoded)."""
+    """Read only the header of a LAS/LAZ file (cheap: no points are decoded), checked
+    against the file (see :func:`_check_header`), so every reader trusts the same header."""
     path = _check_input_file(path)
     _check_raw_header(path)
     try:
         with laspy.open(path) as reader:
-            return reader.header
+            header = reader.header
     except DECODE_ERRORS as exc:
         raise _not_las(path, exc) from exc
+    _check_header(path, header)
+    return header
 
 
 def _crs_from_wkt(wkt):
@@ -223,8 +226,7 @@ def _check_laz_chunk_table(path, header, size):
     fixed chunk size gives the count outright.
     """
     damaged = InputError(f"Input '{path}' is a damaged or truncated LAZ file (its chunk table is missing "
-                         f"or wrong); copy or export "
-                         f"it again.")
+                         f"or wrong); copy or export it again.")
     start = header.offset_to_point_data
     with open(path, "rb") as fh:
         fh.seek(start)
@@ -239,29 +241,25 @@ def _check_laz_chunk_table(path, header, size):
             raise damaged
         fh.seek(offset)
         _version, n_chunks = struct.unpack("<II", fh.read(8))
-    chunk_size = None
-    for vlr in header.vlrs:
-        if getattr(vlr, "user_id", "") == "laszip encoded" and getattr(vlr, "record_id", None) == 22204:
-            data = vlr.record_data_bytes() if hasattr(vlr, "record_data_bytes") else b""
-            if len(data) >= 16:
-                (chunk_size,) = struct.unpack_from("<I", data, 12)
-    if chunk_size not in (None, 0, 0xFFFFFFFF) and chunk_size > max(header.point_count, 1_000_000):
-        raise damaged  # lazrs reserves a whole chunk's points up front (found: 3.2e9 x 40 bytes)
-    most = size if chunk_size in (None, 0, 0xFFFFFFFF) else header.point_count // chunk_size + 2
-    if n_chunks > most:
-        raise damaged
-    # the entries (points, bytes) are compressed: let lazrs decode them, then check that
-    # the chunks fit in the file; lazrs would reserve a chunk's stated size and abort
     laz_vlr = next((v for v in header.vlrs if getattr(v, "record_id", None) == 22204
                     and getattr(v, "user_id", "") == "laszip encoded"), None)
+    vlr_data = laz_vlr.record_data_bytes() if laz_vlr is not None else b""
+    chunk_size = struct.unpack_from("<I", vlr_data, 12)[0] if len(vlr_data) >= 16 else None
+    fixed = chunk_size not in (None, 0, 0xFFFFFFFF)  # else variable-size chunks
+    if fixed and chunk_size > max(header.point_count, 1_000_000):
+        raise damaged  # lazrs reserves a whole chunk's points up front (found: 3.2e9 x 40 bytes)
+    if n_chunks > (header.point_count // chunk_size + 2 if fixed else size):
+        raise damaged
     if laz_vlr is None:
         return
+    # the entries (points, bytes) are compressed: let lazrs decode them, then check that
+    # the chunks fit in the file; lazrs would reserve a chunk's stated size and abort
     try:
         import lazrs
 
         with open(path, "rb") as fh:
             fh.seek(start)
-            table = lazrs.read_chunk_table(fh, lazrs.LazVlr(laz_vlr.record_data_bytes()))
+            table = lazrs.read_chunk_table(fh, lazrs.LazVlr(vlr_data))
     except Exception:  # noqa: BLE001 - lazrs raises its own types; the decoder reports it later
         return
     if table is None:
@@ -270,13 +268,12 @@ def _check_laz_chunk_table(path, header, size):
         raise damaged
     # lazrs sizes each chunk's output from the table's point counts: with variable chunks
     # they must add up to the header's count, with fixed ones each is the chunk size
-    fixed = chunk_size not in (None, 0, 0xFFFFFFFF)
     if (fixed and any(p > chunk_size for p, _ in table)) or \
             (not fixed and sum(p for p, _ in table) != header.point_count):
         raise damaged
 
 
-def check_header(path, header):
+def _check_header(path, header):
     """Raise :class:`InputError` when the header contradicts the data or cannot give coordinates.
 
     A header that claims fewer points than the file stores would make a reader drop the
@@ -289,7 +286,7 @@ def check_header(path, header):
                          f"(scales {scales.tolist()}, offsets {offsets.tolist()}), so its coordinates are "
                          f"NaN or infinite; fix the header (for example with las2las) or export it again.")
     record = header.point_format.size
-    if header.are_points_compressed:
+    if header.are_points_compressed and header.point_count:
         size = os.path.getsize(path)
         if header.point_count * record > _MAX_LAZ_RATIO * size:
             raise InputError(f"Input '{path}' has a damaged header: it says {header.point_count} points, far "
@@ -334,7 +331,6 @@ def read_cloud(path):
     expected = header.point_count
     if expected == 0:
         raise InputError(f"Input '{path}' holds no points (its header says 0); give a cloud with points.")
-    check_header(path, header)
     _check_fits_in_memory(path, header)
     try:
         with laspy.open(path) as reader:
@@ -378,7 +374,7 @@ def iter_chunks(path, chunk_points=1_000_000):
     if chunk_points <= 0:
         raise ValueError(f"chunk_points must be > 0, got {chunk_points}")
     path = _check_input_file(path)
-    check_header(path, read_header(path))
+    read_header(path)
     try:
         with laspy.open(path) as reader:
             start = 0
