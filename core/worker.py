@@ -154,7 +154,7 @@ def run_in_worker(func, kwargs, progress=None, callbacks=None, cleanup=(), what=
     started = time.time()
     with os.fdopen(fd, "wb") as log:
         proc = subprocess.Popen([worker_python(), "-P", "-m", "urban_ground.core.worker"], stdin=subprocess.PIPE,
-                                stdout=subprocess.PIPE, stderr=log, env=_child_env(), cwd="/")
+                                stdout=subprocess.PIPE, stderr=log, env=_child_env())  # this cwd: relative paths
     crashed = False
     try:
         try:

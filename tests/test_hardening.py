@@ -217,3 +217,15 @@ def test_a_worker_that_cannot_start_is_a_clear_error(base_scan, tmp_path, monkey
     log = str(err.value).rsplit("log: ", 1)[1]
     assert os.path.isfile(log)  # the message names a log that exists
     os.remove(log)
+
+
+def test_the_worker_resolves_relative_paths_like_the_caller(base_scan, tmp_path, monkeypatch):
+    """make demo passes relative paths; the worker must see the caller's folder."""
+    import shutil
+
+    from urban_ground.core.stream import classify_scan
+
+    shutil.copy(base_scan["laz"], tmp_path / "scene.laz")
+    monkeypatch.chdir(tmp_path)
+    res = classify_scan("scene.laz", "classified.laz", worker=True)
+    assert res["points"] == len(laspy.read(tmp_path / "classified.laz").points)
