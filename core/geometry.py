@@ -61,8 +61,8 @@ def group_median(keys, values, upper=True):
     return uniq, 0.5 * (v[start + (count - 1) // 2] + hi)
 
 
-def grid_levels(zgrid, tolerance_m, mask=None):
-    """Connected parts of a raster whose 4-neighbouring cells differ in height by at most
+def grid_levels(zgrid, tolerance_m, mask=None, reach=1):
+    """Connected parts of a raster whose neighbouring cells differ in height by at most
     *tolerance_m* (a flood fill that follows slopes but stops at a step).
 
     Parameters
@@ -71,25 +71,34 @@ def grid_levels(zgrid, tolerance_m, mask=None):
     tolerance_m : float
     mask : ndarray (H, W) bool, optional
         Cells to label; default the finite cells of *zgrid*.
+    reach : int
+        Cells up to this many apart (Euclidean, in cells) are neighbours: 1 is the
+        4-neighbourhood; more bridges gaps of empty cells between the scan lines of a
+        sparse surface (two cells *reach* apart still differ by at most *tolerance_m*, so a
+        step is not bridged and a slope is followed only up to tolerance / reach per cell).
 
     Returns
     -------
     labels : ndarray (H, W) int64, 0..n-1, -1 outside the mask
     n : int
 
-    O(C) in the cells (scipy.sparse.csgraph connected components).
+    O(C reach^2) in the cells (scipy.sparse.csgraph connected components).
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
     mask = np.isfinite(zgrid) if mask is None else mask
     flat = np.arange(zgrid.size).reshape(zgrid.shape)
+    h, w = zgrid.shape
     rows, cols = [], []
-    for a, b, ma, mb, za, zb in ((flat[:-1], flat[1:], mask[:-1], mask[1:], zgrid[:-1], zgrid[1:]),
-                                 (flat[:, :-1], flat[:, 1:], mask[:, :-1], mask[:, 1:], zgrid[:, :-1], zgrid[:, 1:])):
-        ok = ma & mb & (np.abs(za - zb) <= tolerance_m)
-        rows.append(a[ok])
-        cols.append(b[ok])
+    offsets = [(di, dj) for di in range(0, reach + 1) for dj in range(-reach, reach + 1)
+               if (di > 0 or dj > 0) and di * di + dj * dj <= reach * reach]
+    for di, dj in offsets:
+        a = (slice(0, h - di), slice(max(-dj, 0), w - max(dj, 0)))
+        b = (slice(di, h), slice(max(dj, 0), w - max(-dj, 0)))
+        ok = mask[a] & mask[b] & (np.abs(zgrid[a] - zgrid[b]) <= tolerance_m)
+        rows.append(flat[a][ok])
+        cols.append(flat[b][ok])
     rows, cols = np.concatenate(rows), np.concatenate(cols)
     g = coo_matrix((np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(zgrid.size, zgrid.size))
     _, comp = connected_components(g, directed=False)
@@ -97,6 +106,49 @@ def grid_levels(zgrid, tolerance_m, mask=None):
     ids, inv = np.unique(comp[mask.ravel()], return_inverse=True)
     labels[mask.ravel()] = inv
     return labels.reshape(zgrid.shape), len(ids)
+
+
+def floor_points(xyz, cell_m=0.025, max_spread_m=0.02):
+    """Points on a floor, not a face: their neighbourhood spans at most *max_spread_m* in z.
+
+    The neighbourhood is the 3 x 3 cells of *cell_m* around the point's cell. On a riser, a
+    curb's face or a wall the points within a few centimetres in plan span the face's
+    height; on a tread or a pavement they span the noise. Only occupied cells are stored
+    (a sorted key array), so memory grows with the points, not with the extent.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    cell_m : float
+    max_spread_m : float
+
+    Returns
+    -------
+    ndarray (N,) bool
+
+    O(N log N) (one sort, nine binary searches).
+    """
+    if xyz.ndim != 2 or xyz.shape[1] != 3:
+        raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
+    if len(xyz) == 0:
+        return np.zeros(0, bool)
+    ij = np.floor((xyz[:, :2] - xyz[:, :2].min(axis=0)) / cell_m).astype(np.int64) + 1
+    width = int(ij[:, 1].max()) + 2
+    key = ij[:, 0] * width + ij[:, 1]
+    cells, start, count, zs = group_sorted(key, xyz[:, 2])
+    lo_cell, hi_cell = zs[start], zs[start + count - 1]
+    lo, hi = lo_cell.copy(), hi_cell.copy()
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            if di == 0 and dj == 0:
+                continue
+            other = cells + di * width + dj
+            at = np.minimum(np.searchsorted(cells, other), len(cells) - 1)
+            found = cells[at] == other
+            lo[found] = np.minimum(lo[found], lo_cell[at[found]])
+            hi[found] = np.maximum(hi[found], hi_cell[at[found]])
+    cell_of_point = np.searchsorted(cells, key)
+    return (hi - lo)[cell_of_point] <= max_spread_m
 
 
 def spatial_order(xy, cell_m=1.0):

@@ -222,3 +222,124 @@ def test_stairs_from_height_map_bad_input():
         detect_stairs(np.zeros((10, 3)), np.ones(10, bool), riser_min_m=0.3, riser_max_m=0.2)
     empty = detect_stairs(np.zeros((5, 3)), np.ones(5, bool))
     assert empty.n_stairs == 0 and not empty.tread.any()
+
+
+def test_floor_points_tell_a_floor_from_a_face():
+    from urban_ground.core.geometry import floor_points
+
+    rng = np.random.default_rng(7)
+    floor = grid(0, 3, 0, 3, 0.03, noise=0.003)
+    face = wall(0, 3, 1.5, 0.0, 0.6, 0.02)  # a wall standing on the floor
+    xyz = np.concatenate([floor, face])
+    xyz[:, :2] += rng.uniform(-0.005, 0.005, (len(xyz), 2))
+    on = floor_points(xyz)
+    away = np.abs(floor[:, 1] - 1.5) > 0.1
+    assert on[: len(floor)][away].mean() > 0.99
+    assert on[len(floor):][face[:, 2] > 0.05].mean() < 0.01
+    with pytest.raises(ValueError):
+        floor_points(np.zeros((4, 2)))
+
+
+def test_grid_levels_reach_bridges_gaps_but_not_steps():
+    from urban_ground.core.geometry import grid_levels
+
+    z = np.full((10, 12), np.nan)
+    z[:, 0:4] = 0.0
+    z[:, 6:9] = 0.01  # two empty columns between: sparse scan lines
+    z[:, 10:12] = 0.12  # one empty column and a riser's step
+    assert grid_levels(z, 0.03)[1] == 3
+    labels, n = grid_levels(z, 0.03, reach=3)
+    assert n == 2 and labels[0, 0] == labels[0, 7] != labels[0, 11]
+
+
+def _sparse_stair(rng, n_risers=7, riser_m=0.142, going_m=0.34, width_m=9.0, riser_pts_per_m=15):
+    """A wide stair seen from 20 m: a few oblique scan lines on the ground and treads, one or
+    two points per 0.1 m of riser at random heights; plaza below, terrace above (sidewalk).
+    Ascends along +x from x = 0. Returns xyz, true class."""
+    pts, cls = [], []
+    for k in range(n_risers):  # risers: vertical faces at x = k d, from k h to (k + 1) h
+        m = int(riser_pts_per_m * width_m)
+        pts.append(np.column_stack([np.full(m, k * going_m) + rng.normal(0, 0.005, m), rng.uniform(0, width_m, m),
+                                    k * riser_m + rng.uniform(0.005, riser_m - 0.005, m)]))
+        cls.append(np.full(m, C.RISER))
+    # oblique scan lines over plaza, treads and terrace: z follows the step profile
+    for y0 in np.arange(-4.0, width_m + 4.0, 1.3):
+        x = np.arange(-4.0, n_risers * going_m + 4.0, 0.05)
+        y = y0 + 0.6 * x
+        keep = (y > -1) & (y < width_m + 1)
+        x, y = x[keep], y[keep]
+        step = np.clip(np.ceil(x / going_m - 1e-9), 0, n_risers)
+        on_stair = (y >= 0) & (y <= width_m)
+        z = np.where(on_stair, step * riser_m, np.where(x > (n_risers - 1) * going_m, n_risers * riser_m, 0.0))
+        z = np.where(x <= 0, 0.0, z)
+        c = np.where((step >= 1) & (step < n_risers) & on_stair, C.TREAD, C.SIDEWALK)
+        pts.append(np.column_stack([x, y, z + rng.normal(0, 0.004, len(x))]))
+        cls.append(c)
+    return np.concatenate(pts), np.concatenate(cls)
+
+
+def test_sparse_stairs_fit_a_far_staircase():
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    rng = np.random.default_rng(11)
+    xyz, true = _sparse_stair(rng)
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert found.n_stairs == 1 and found.risers_per_stair == [7]
+    fit = found.profiles[0]
+    assert abs(fit["riser_m"] - 0.142) <= 0.01 and abs(fit["going_m"] - 0.34) <= 0.02
+    assert fit["ascent_xy"][0] > 0.95  # up the stair, along +x
+    for code, got in ((C.RISER, found.riser), (C.TREAD, found.tread)):
+        f1 = 2 * np.sum(got & (true == code)) / (got.sum() + (true == code).sum())
+        assert f1 > 0.8, (code, f1)
+
+
+@pytest.mark.parametrize("bank", ["smooth", "rough"])
+def test_sparse_stairs_ignore_banks(bank):
+    """A 42 % bank as steep as the stair, sampled as sparsely: smooth, or rough as a
+    planted garden bank (bushes), lies on no step profile."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    rng = np.random.default_rng(12)
+    xyz, true = _sparse_stair(rng)
+    # the scan lines, and as many points as the risers had spread over the bank
+    m = int((true == C.RISER).sum())
+    xyz = np.concatenate([xyz[true != C.RISER], np.column_stack([rng.uniform(0, 2.4, m), rng.uniform(0, 9, m),
+                                                                 np.zeros(m)])])
+    x = xyz[:, 0]
+    xyz[:, 2] = np.clip(x, 0, 7 * 0.34) * 0.142 / 0.34 + rng.normal(0, 0.004, len(x))
+    if bank == "rough":
+        xyz[:, 2] += rng.uniform(0, 0.12, len(x)) * ((x > 0) & (x < 2.4))
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert found.n_stairs == 0 and not found.riser.any()
+
+
+def test_sparse_stairs_bad_input():
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    with pytest.raises(ValueError):
+        detect_sparse_stairs(np.zeros((10, 2)), np.ones(10, bool))
+    with pytest.raises(ValueError):
+        detect_sparse_stairs(np.zeros((10, 3)), np.ones(10, bool), going_min_m=0.5, going_max_m=0.3)
+    assert detect_sparse_stairs(np.zeros((5, 3)), np.ones(5, bool)).n_stairs == 0
+
+
+def test_walkable_levels_join_far_pavement_and_nothing_else():
+    from urban_ground.core.classify.walkable import walkable_levels
+
+    rng = np.random.default_rng(13)
+    near = grid(0, 6, 0, 4, 0.04, z=lambda x, y: 0.01 * x)
+    # far pavement of the same surface: scan lines 0.25 m apart, unclassified
+    far = np.concatenate([grid(6, 14, y, y + 0.01, 0.05, z=lambda x, y: 0.01 * x) for y in np.arange(0, 4, 0.25)])
+    roof = grid(8, 12, 5, 6.8, 0.05, z=lambda x, y: 1.45 + 0 * x)  # a car roof beside it
+    facade = wall(0, 14, 4.2, 0.0, 3.0, 0.05)
+    xyz = np.concatenate([near, far, roof, facade])
+    xyz[:, :2] += rng.uniform(-0.005, 0.005, (len(xyz), 2))
+    sidewalk = np.zeros(len(xyz), bool)
+    sidewalk[: len(near)] = True
+    grow = walkable_levels(xyz, np.ones(len(xyz), bool), sidewalk)
+    a, b, c = len(near), len(near) + len(far), len(near) + len(far) + len(roof)
+    assert grow[a:b].mean() > 0.95
+    assert not grow[b:c].any() and not grow[:a].any()
+    assert grow[c:].mean() < 0.05  # at most the facade's foot row
+    with pytest.raises(ValueError):
+        walkable_levels(xyz, sidewalk, sidewalk, reach=0)

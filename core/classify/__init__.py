@@ -7,7 +7,8 @@ section 2) and region.
 Stages (progress is reported across them; a progress callback may raise ``Cancelled``):
 neighbours -> normals -> planar segmentation -> split -> adjacency + merge -> coplanar
 refinement -> road-sidewalk refinement -> geometric classification -> topology ->
-fragments (and ramps) -> stairs (height-map levels, beyond the paper).
+fragments (and ramps) -> walkable levels -> stairs (height-map levels and sparse step profiles, beyond
+the paper).
 """
 import dataclasses
 import logging
@@ -28,8 +29,8 @@ log = logging.getLogger(__name__)
 
 #: stage name -> share of the total progress
 STAGES = {"neighbours": 0.15, "normals": 0.2, "segmentation": 0.1, "split": 0.08, "merge": 0.05,
-          "coplanar": 0.04, "road_sidewalk": 0.16, "geometric": 0.1, "topology": 0.04, "fragments": 0.06,
-          "stairs": 0.02}
+          "coplanar": 0.04, "road_sidewalk": 0.16, "geometric": 0.1, "topology": 0.04, "fragments": 0.05,
+          "walkable": 0.01, "stairs": 0.02}
 
 _CODE = {"road": C.ROAD, "sidewalk": C.SIDEWALK, "curb": C.CURB, "tread": C.TREAD, "riser": C.RISER,
          "ramp": C.RAMP}
@@ -288,6 +289,16 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
         if on_ramp.any():
             messages.append(f"ramps: {int(on_ramp.sum())} points on ramps between levels")
     labels = labels.astype(np.int32)
+    if params.walk_levels:
+        from .walkable import walkable_levels
+
+        st.start("walkable")
+        grow = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB)), cls == C.SIDEWALK, cell_m=params.stair_cell_m,
+                               tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
+                               min_share=params.walk_level_min_share) & (cls == C.OTHER)
+        cls[grow] = C.SIDEWALK
+        messages.append(f"walkable levels: {int(grow.sum())} points on height-map levels that are mostly sidewalk "
+                        f"joined it")
     if params.detect_stairs:
         st.start("stairs")
         cls, labels, stair_msg = _stairs_from_levels(xyz, cls, labels, params)
@@ -362,8 +373,24 @@ def _stairs_from_levels(xyz, cls, labels, params):
     on = found.stair >= 0
     labels[on] = labels.max() + 1 + found.stair[on]
     contacts = f" ({', '.join(str(k) for k in found.risers_per_stair)} riser contacts)" if found.n_stairs else ""
-    return cls, labels, (f"stairs: {found.n_stairs} found in the height map{contacts}; "
-                         f"{int(found.tread.sum())} tread and {int(found.riser.sum())} riser points")
+    msg = (f"stairs: {found.n_stairs} found in the height map{contacts}; "
+           f"{int(found.tread.sum())} tread and {int(found.riser.sum())} riser points")
+    if params.sparse_stairs:
+        from .sparse_stairs import detect_sparse_stairs
+
+        sparse = detect_sparse_stairs(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER)),
+                                      riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
+                                      min_on_profile=params.sparse_stair_min_fit)
+        cls[sparse.tread] = C.TREAD
+        cls[sparse.riser] = C.RISER
+        on = sparse.stair >= 0
+        labels[on] = labels.max() + 1 + sparse.stair[on]
+        fits = "; ".join(f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
+                         f"{f['share'] * 100:.0f} % of points on the profile"
+                         for k, f in zip(sparse.risers_per_stair, sparse.profiles))
+        msg += (f"; {sparse.n_stairs} sparse stair(s) fitted by a step profile" + (f" ({fits})" if fits else "")
+                + (f", {int(sparse.tread.sum())} tread and {int(sparse.riser.sum())} riser points" if fits else ""))
+    return cls, labels, msg
 
 
 def _pseudo_trajectory(road_xy):

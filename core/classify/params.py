@@ -150,6 +150,28 @@ class ClassifierParams:
     tread, METHOD.md section 2); larger ones are public ground (sidewalk)."""
     stair_min_width_m: float = 0.6
     """Narrowest stair found (m): a tread must be at least this long."""
+    sparse_stairs: bool = True
+    """Also find the stairs the height map misses far from the vehicle (10-25 m: a few
+    points per tread, one or two per 0.1 m of riser) by fitting a step profile to steep,
+    rough ground (core/classify/sparse_stairs.py)."""
+    sparse_stair_min_fit: float = 0.7
+    """Share of a steep candidate's points that must lie on its fitted step profile to make
+    it a stair. The far stairs of the benchmark fit 0.78-0.95; a rough 42 % bank (bushes,
+    tests/test_classify_steps.py) fits 0.33-0.51 by chance, as points spread at random fall
+    in the profile's bands; a candidate of 0.61 in the plaza scene was no stair."""
+    walk_levels: bool = True
+    """Join to the sidewalk the unclassified floor points of height-map levels that are
+    mostly sidewalk already (core/classify/walkable.py): pavement near a facade or far from
+    the vehicle that broke into regions too small for the geometric step. Runs before the
+    stairs, so that a far stair has the walkable ground it climbs from."""
+    walk_level_reach_cells: int = 3
+    """Cells of that height map (stair_cell_m) this many apart are neighbours: bridges the
+    gaps between sparse scan lines; a level then follows slopes up to
+    stair_level_tolerance_m / (reach x cell) = 10 %, and stops at any curb or riser."""
+    walk_level_min_share: float = 0.2
+    """Share of a level's floor points that must be sidewalk already for the level to be
+    walkable ground (far pavement is mostly unclassified; a car roof or a wall top holds
+    no sidewalk)."""
     adapt_to_density: bool = True
     """Scale the split radius and raster pixels with the local point spacing where the cloud
     is sparser than they assume (the paper's future work: results fall far from the
@@ -197,6 +219,9 @@ class ClassifierParams:
             "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
+            "sparse_stair_min_fit": (0 < self.sparse_stair_min_fit <= 1, "0 < sparse_stair_min_fit <= 1"),
+            "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
+            "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),
         }
         for name, (ok, rule) in checks.items():
             if not ok:

@@ -1,0 +1,242 @@
+"""Sparse stairs: a steep rough slope whose points fit a staircase profile.
+
+Far from the scanner (10-25 m) a stair holds a few points per tread and one or two per
+0.1 m of riser: too few for the height map of :mod:`.stairs` (its treads break into
+fragments smaller than a tread) and for any per-cell face test. Seen at 0.25 m, though,
+a stair is a plane as steep as riser / going (25-85 %, steeper than any ramp, gentler than
+a wall) that fits its points badly (the steps stand out of it), and its points lie on a
+step profile: in the ascent coordinate *u* and height *z* the risers stand at
+:math:`u_0 + k d` and the treads at :math:`z_0 + k h`. So:
+
+1. *steep cells*: a plane fitted by least squares to the points of each 3 x 3 window of
+   ``cell_m`` cells; cells whose slope is a stair's and whose residual is a stair's
+   roughness (more than noise, less than a car or a bush) are joined into candidates;
+2. *the profile*: for each candidate the ascent direction is the mean gradient; the going
+   *d* is the period at which the face points bunch in *u* (the mean resultant length of
+   :math:`e^{2 \\pi i u / d}`, a Rayleigh test; its phase gives :math:`u_0`); the riser
+   *h* is searched near the slope times *d*, and :math:`z_0` is the mode of
+   :math:`z - h \\lceil (u - u_0) / d \\rceil` (tread points sit on it);
+3. *acceptance*: most of the candidate's points lie on the profile (a smooth slope, a car
+   or a bush do not) and at least ``min_risers`` risers hold points;
+4. *labels*: points on a riser of the profile are riser, points on a level between the
+   lowest and the highest riser are tread; the ground below and the landing above keep
+   their class.
+
+Complexity: O(N) for the rasters and the fits over the N candidate points, O(M P) for the
+profile over the M points of the candidates and the P periods tried.
+"""
+import dataclasses
+
+import numpy as np
+from scipy import ndimage
+
+from ..geometry import floor_points
+
+__all__ = ["SparseStairs", "detect_sparse_stairs"]
+
+
+@dataclasses.dataclass
+class SparseStairs:
+    """Per-point result of :func:`detect_sparse_stairs`.
+
+    Attributes
+    ----------
+    tread, riser : ndarray (N,) bool
+    stair : ndarray (N,) int32, the stair a tread or riser point belongs to, else -1
+    n_stairs : int
+    risers_per_stair : list of int
+    profiles : list of dict, the fitted (riser_m, going_m, ascent azimuth) per stair
+    """
+
+    tread: np.ndarray
+    riser: np.ndarray
+    stair: np.ndarray
+    n_stairs: int
+    risers_per_stair: list
+    profiles: list
+
+
+def _window_planes(ij, xy, z, shape, size):
+    """Least-squares plane z = a x + b y + c over each size x size window of cells.
+
+    Returns slope (a, b) per cell, the residual standard deviation (m) and the number of
+    points of the window; cells in windows of fewer than 6 points get nan.
+    """
+    n_cells = shape[0] * shape[1]
+    key = ij[:, 0] * shape[1] + ij[:, 1]
+    # cell-centred coordinates keep the sums well conditioned
+    x, y = xy[:, 0], xy[:, 1]
+    sums = {}
+    for name, w in (("n", None), ("x", x), ("y", y), ("z", z), ("xx", x * x), ("yy", y * y), ("xy", x * y),
+                    ("xz", x * z), ("yz", y * z), ("zz", z * z)):
+        grid = np.bincount(key, weights=w, minlength=n_cells).reshape(shape).astype(np.float64)
+        sums[name] = ndimage.uniform_filter(grid, size=size, mode="constant") * size * size
+    n = sums["n"]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mx, my, mz = sums["x"] / n, sums["y"] / n, sums["z"] / n
+        sxx = sums["xx"] / n - mx * mx
+        syy = sums["yy"] / n - my * my
+        sxy = sums["xy"] / n - mx * my
+        sxz = sums["xz"] / n - mx * mz
+        syz = sums["yz"] / n - my * mz
+        szz = sums["zz"] / n - mz * mz
+        det = sxx * syy - sxy * sxy
+        a = (sxz * syy - syz * sxy) / det
+        b = (syz * sxx - sxz * sxy) / det
+        resid = szz - a * sxz - b * syz
+    bad = (n < 6) | ~(det > 0.05)
+    a[bad] = b[bad] = np.nan
+    return a, b, np.sqrt(np.maximum(resid, 0.0)), n
+
+
+def _period(values, periods):
+    """Mean resultant length and phase of *values* (N,) at each of *periods* (P,)."""
+    ang = (2 * np.pi) * values[:, None] / periods[None, :]
+    c, s = np.cos(ang).mean(axis=0), np.sin(ang).mean(axis=0)
+    return np.hypot(c, s), np.mod(np.arctan2(s, c), 2 * np.pi) / (2 * np.pi) * periods
+
+
+def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
+                         rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
+                         min_area_m2=1.0, min_points=60, min_on_profile=0.7, min_risers=2,
+                         riser_tolerance_m=0.04, tread_tolerance_m=0.02):
+    """Find sparse stairs among the *candidate* points by fitting a step profile.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3) float64
+    candidate : ndarray (N,) bool
+        Points that may be stairs (not road, curb, or stairs found already).
+    cell_m : float
+        Raster cell (m) of the plane fits (3 x 3 windows: about two steps).
+    slope_min, slope_max : float
+        Slope range (rise over run) of a stair: riser / going, from 0.08 / 0.32 to
+        0.22 / 0.25; steeper is a wall, gentler a ramp.
+    rough_min_m, rough_max_m : float
+        Residual (m, standard deviation) of the window plane: a step profile of riser h
+        leaves about h / sqrt(12); noise leaves less, a car or a bush more.
+    riser_min_m, riser_max_m, going_min_m, going_max_m : float
+        Ranges (m) searched for the riser height and the going.
+    min_area_m2 : float
+        Smallest candidate (m^2 of steep cells).
+    min_points : int
+        Fewest points of a candidate.
+    min_on_profile : float
+        Share of a candidate's points that must lie on the fitted profile.
+    min_risers : int
+        Fewest risers that hold points.
+    riser_tolerance_m, tread_tolerance_m : float
+        A point within this horizontal distance of a riser's plane (between its levels) is
+        on the riser; within this height of a tread's level (over its going), on the tread.
+
+    Returns
+    -------
+    SparseStairs
+    """
+    if xyz.ndim != 2 or xyz.shape[1] != 3:
+        raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
+    if not (0 < riser_min_m < riser_max_m) or not (0 < going_min_m < going_max_m):
+        raise ValueError("riser and going ranges must be positive and increasing")
+    n = len(xyz)
+    empty = SparseStairs(np.zeros(n, bool), np.zeros(n, bool), np.full(n, -1, np.int32), 0, [], [])
+    idx = np.flatnonzero(candidate)
+    if len(idx) < min_points:
+        return empty
+    p = xyz[idx]
+    z = p[:, 2]
+    origin = np.floor(p[:, :2].min(axis=0) / cell_m) * cell_m  # whole cells: the same in every tile
+    ij = np.floor((p[:, :2] - origin) / cell_m).astype(np.int64)
+    shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
+
+    # 1. steep, rough cells (slopes per cell unit -> per metre)
+    a, b, rough, count = _window_planes(ij, (p[:, :2] - origin) / cell_m, z, shape, 3)
+    a, b = a / cell_m, b / cell_m
+    slope = np.hypot(a, b)
+    occupied = np.zeros(shape, bool)
+    occupied[ij[:, 0], ij[:, 1]] = True
+    steep = (occupied & (slope >= slope_min) & (slope <= slope_max) & (rough >= rough_min_m)
+             & (rough <= rough_max_m))
+    comp, n_comp = ndimage.label(steep, structure=np.ones((3, 3)))
+    if n_comp == 0:
+        return empty
+    area = np.bincount(comp.ravel(), minlength=n_comp + 1) * cell_m ** 2
+    # each candidate takes the points of its cells and of the cells around them
+    grown = ndimage.grey_dilation(comp, size=(3, 3))
+    comp_pt = grown[ij[:, 0], ij[:, 1]]
+    order = np.argsort(comp_pt, kind="stable")
+    bounds = np.searchsorted(comp_pt[order], np.arange(n_comp + 2))
+    floor = floor_points(p)
+
+    goings = np.arange(going_min_m, going_max_m + 1e-9, 0.005)
+    tread_pt = np.zeros(len(p), bool)
+    riser_pt = np.zeros(len(p), bool)
+    stair_pt = np.full(len(p), -1, np.int64)
+    per_stair, profiles = [], []
+    # the mean gradient of each candidate's cells
+    lab = comp[steep]
+    n_grad = np.bincount(lab, minlength=n_comp + 1)
+    grad_a = np.bincount(lab, weights=a[steep], minlength=n_comp + 1) / np.maximum(n_grad, 1)
+    grad_b = np.bincount(lab, weights=b[steep], minlength=n_comp + 1) / np.maximum(n_grad, 1)
+    for c in range(1, n_comp + 1):  # a loop over candidates (a few per street), not points
+        members = order[bounds[c]:bounds[c + 1]]
+        if area[c] < min_area_m2 or len(members) < min_points:
+            continue
+        ga, gb = grad_a[c], grad_b[c]
+        s = np.hypot(ga, gb)
+        if not (slope_min <= s <= slope_max):
+            continue
+        g = np.array([ga, gb]) / s
+        u = p[members, :2] @ g
+        zm = z[members]
+        # 2. the profile. the going: the period at which the risers bunch in u (face
+        # points; its harmonics d/2, d/3 bunch as well, so the longest period that does)
+        fl = floor[members]
+        r_u, ph_u = _period(u[~fl] if (~fl).sum() >= 10 else u, goings)
+        fits = (goings >= riser_min_m / s) & (goings <= riser_max_m / s)
+        if not fits.any():
+            continue
+        best = np.flatnonzero(fits & (r_u >= 0.9 * r_u[fits].max()))[-1]
+        d, u0 = goings[best], ph_u[best]
+        pos = (u - u0) / d
+        step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
+        k_riser = np.round(pos)
+        near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+        # the riser: near the plane's slope times the going; the level of tread 0 is the
+        # mode of z - h step (treads sit on it, riser points spread over a riser either side)
+        share, fit = -1.0, None
+        for h in np.arange(max(riser_min_m, 0.8 * s * d), min(riser_max_m, 1.2 * s * d) + 1e-9, 0.002):
+            est = zm - h * step
+            hist, edges = np.histogram(est, bins=np.arange(est.min(), est.max() + 0.01, 0.005))
+            z0 = edges[np.argmax(hist)] + 0.0025
+            on_tread = np.abs(est - z0) <= tread_tolerance_m
+            on_riser = (near_riser & (zm >= z0 + k_riser * h - tread_tolerance_m)
+                        & (zm <= z0 + (k_riser + 1) * h + tread_tolerance_m))
+            sh = (on_tread | on_riser).mean()
+            if sh > share:
+                share, fit = sh, (h, z0, on_tread, on_riser)
+        if fit is None:
+            continue
+        h, z0, on_tread, on_riser = fit
+        # 3. acceptance: most points on the profile, risers that hold points off the levels
+        ks, kc = np.unique(k_riser[on_riser & ~on_tread], return_counts=True)
+        ks = ks[kc >= max(3, 0.02 * len(members))]
+        if share < min_on_profile or len(ks) < min_risers:
+            continue
+        # 4. labels: risers between the lowest and highest riser found, treads between
+        k_lo, k_hi = ks.min(), ks.max()
+        # a point near a riser's plane between its levels is on the face, also at its edges
+        r_sel = on_riser & (k_riser >= k_lo) & (k_riser <= k_hi)
+        t_sel = on_tread & (step > k_lo) & (step <= k_hi) & ~r_sel
+        sid = len(per_stair)
+        riser_pt[members[r_sel]] = True
+        tread_pt[members[t_sel]] = True
+        stair_pt[members[r_sel | t_sel]] = sid
+        per_stair.append(int(k_hi - k_lo + 1))
+        profiles.append({"riser_m": float(h), "going_m": float(d), "ascent_xy": g.tolist(), "share": float(share)})
+
+    out = SparseStairs(np.zeros(n, bool), np.zeros(n, bool), np.full(n, -1, np.int32), len(per_stair), per_stair,
+                       profiles)
+    out.tread[idx[tread_pt]] = True
+    out.riser[idx[riser_pt]] = True
+    out.stair[idx] = stair_pt
+    return out
