@@ -122,6 +122,26 @@ def test_curb_profile_finds_the_curb(height):
     assert np.all(np.isnan(lines.offset[-1]))      # no curb on the right
 
 
+@pytest.mark.parametrize("face_at", [4.47, 4.53])
+def test_curb_faces_refined_to_the_centimetre(face_at):
+    """The profiles place a face to a 5 cm bin; the face's own points put it to 1 cm."""
+    road = grid(0, 30, -3.5, face_at - 0.01, 0.05, z=lambda x, y: 0.0 * x)
+    side = grid(0, 30, face_at + 0.01, 7, 0.05, z=lambda x, y: 0.12 + 0.0 * x)
+    face = wall(0, 30, face_at, 0.0, 0.12, 0.02)
+    traj = np.array([[0.0, 0.0], [30.0, 0.0]])
+    ground = np.concatenate([road, side])
+    s, t = curbs.trajectory_frame(ground[:, :2], traj)
+    lines = curbs.find_curb_lines(s, t, ground[:, 2])
+    xyz = np.concatenate([ground, face])
+    s_all, t_all = curbs.trajectory_frame(xyz[:, :2], traj)
+    refined = curbs.refine_faces(lines, s_all, t_all, xyz[:, 2])
+    found = lines.found[1]
+    assert found.mean() > 0.9
+    assert np.nanmax(np.abs(refined.offset[1][found] - face_at)) < 0.01
+    assert np.nanmax(np.abs(lines.offset[1][found] - face_at)) > 0.015  # the profile alone was off
+    assert refined.offset[1] is not lines.offset[1]  # the input lines are not changed
+
+
 def test_width_test_tells_treads_from_sidewalks():
     strip = grid(0, 3, 0, 0.35, 0.03)
     square = grid(10, 13, 0, 3, 0.03)
@@ -343,3 +363,34 @@ def test_walkable_levels_join_far_pavement_and_nothing_else():
     assert grow[c:].mean() < 0.05  # at most the facade's foot row
     with pytest.raises(ValueError):
         walkable_levels(xyz, sidewalk, sidewalk, reach=0)
+
+
+def test_ramps_rise_relative_to_the_street():
+    """On a street of 6 % grade: a ramp that climbs 0.4 m over 7 m and descends again (its
+    descent rises 0.02 m in absolute height) is a ramp both ways; a 1.5 m strip of
+    pavement with a 7 % cross slope that follows the grade for 18 m (it rises 1 m, all of
+    it the street's) is none."""
+    from urban_ground.core.classify.ramps import detect_ramps
+
+    grade = 0.06
+    ramp_zone = lambda x, y: (y > 5.2) & (x > 20) & (x < 34)  # noqa: E731
+    strip = lambda x, y: (y > 5.5) & (x < 18)  # noqa: E731
+    ramp_rise = lambda x: np.clip(x - 20, 0, 7) / 7 * 0.4 - np.clip(x - 27, 0, 7) / 7 * 0.4  # noqa: E731
+
+    def z(x, y):
+        base = grade * x + np.where(y > 3.0, 0.12 + 0.02 * (y - 3.0), 0.0)
+        base = base + np.where(strip(x, y), 0.07 * (y - 5.5), 0.0)
+        return base + np.where(ramp_zone(x, y), ramp_rise(x), 0.0)
+
+    xyz = grid(0, 60, -3.0, 7.0, 0.06, z=z)
+    cls = np.where(xyz[:, 1] > 3.0, C.SIDEWALK, C.ROAD).astype(np.uint8)
+    nb = knn(xyz, 20)
+    normals, _ = pca_normals(xyz, nb.index)
+    s = xyz[:, 0].copy()
+    tangent = np.tile([1.0, 0.0], (len(xyz), 1))
+    on = detect_ramps(xyz, cls, normals, s, tangent, nb.index, nb.distance, C.ROAD, C.SIDEWALK)
+    x, y = xyz[:, 0], xyz[:, 1]
+    for part in (ramp_zone(x, y) & (x < 27), ramp_zone(x, y) & (x > 27)):  # up, and down
+        assert on[part].mean() > 0.7
+    assert on[strip(x, y)].mean() < 0.01
+    assert on[~ramp_zone(x, y) & (cls == C.SIDEWALK)].mean() < 0.01

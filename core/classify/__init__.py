@@ -416,6 +416,8 @@ def _curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame, param
     s, t = frame
     g = np.flatnonzero(ground_pts)
     lines = curbs.find_curb_lines(s[g], t[g], xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
+    if params.curb_face_refinement:
+        lines = curbs.refine_faces(lines, s, t, xyz[:, 2])
     left = lines.at(1, s[g])
     right = lines.at(-1, s[g])
     left = np.where(np.isfinite(left), left, np.inf)

@@ -19,7 +19,8 @@ from scipy.spatial import cKDTree
 from ..geometry import resample_polyline
 from .segmentation import group_median
 
-__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "curb_points", "curb_face_test", "road_level"]
+__all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "refine_faces", "curb_points", "curb_face_test",
+           "road_level"]
 
 
 def trajectory_frame(xy, traj_xy, step_m=0.25, return_tangent=False):
@@ -145,6 +146,45 @@ def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=
         lines["top_z"][side] = np.where(found, top, np.nan)
         lines["found"][side] = found
     return CurbLines(s0=s0, ds=ds, **lines)
+
+
+def refine_faces(lines, s, t, z, search_m=0.15, min_points=3, min_height_m=0.06):
+    """Put each measured curb line on its face: the median offset of the face's points.
+
+    The profiles place a face to a ``dt`` bin (5 cm) and from horizontal points only, so a
+    line can stand 5-8 cm off the face and the curb band then misses it. Here, per station
+    bin and side where a curb was measured, the points (any, not only the ground) within
+    *search_m* of the line whose height lies in the middle half between the road (foot)
+    and the sidewalk (top) are on the face; with at least *min_points* of them the line
+    moves to their median offset. Curbs lower than *min_height_m* keep the profile's line:
+    the middle half of their face is within the noise of the road and the sidewalk.
+    O(N log N).
+
+    Returns
+    -------
+    CurbLines, a copy
+    """
+    out = CurbLines(s0=lines.s0, ds=lines.ds, offset={k: v.copy() for k, v in lines.offset.items()},
+                    foot_z=lines.foot_z, top_z=lines.top_z, found=lines.found)
+    sb = np.floor((s - lines.s0) / lines.ds).astype(np.int64)
+    for side in (1, -1):
+        off = out.offset[side]
+        n_s = len(off)
+        inside = (sb >= 0) & (sb < n_s) & (t * side > 0)
+        k = np.where(inside, sb, 0)
+        found = inside & lines.found[side][k]
+        foot, top = lines.foot_z[side][k], lines.top_z[side][k]
+        with np.errstate(invalid="ignore"):
+            face = (found & (top - foot >= min_height_m) & (np.abs(t * side - off[k]) < search_m)
+                    & (z > foot + 0.25 * (top - foot))
+                    & (z < top - 0.25 * (top - foot)))
+        if not face.any():
+            continue
+        bins, med = group_median(k[face], (t * side)[face], upper=False)
+        count = np.bincount(k[face], minlength=n_s)[bins]
+        ok = count >= min_points
+        off[bins[ok]] = med[ok]
+    return out
 
 
 def road_level(s, t, z, ds=1.0, under_m=1.0):

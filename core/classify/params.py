@@ -107,6 +107,11 @@ class ClassifierParams:
     """Half-width of the band around a curb line whose points between road and sidewalk
     level are curb (the face and bevel of the stone). Chosen on the street scene of seed 1
     (F1 0.90 there; 0.12 m gave 0.84)."""
+    curb_face_refinement: bool = True
+    """Move each measured curb line onto its face: the median offset of the points in the
+    middle half of the face's height (core/classify/curbs.py refine_faces). The profiles
+    place a face to a 5 cm bin, up to 8 cm off, and the curb bands then miss it (benchmark
+    curb F1 84.2 -> 88 with it); curbs under 6 cm keep the profile's line."""
     curb_face_band_m: float = 0.04
     """Where a curb line was measured, a point keeps the class curb only within this distance
     of the face and between the road and sidewalk levels there; others go to road (below

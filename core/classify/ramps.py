@@ -32,6 +32,14 @@ def street_grade(s_road, z_road, ds=2.0, smooth=5):
     return lambda s: np.interp(s, centres, grade)
 
 
+def _street_height(s_road, z_road, ds=2.0):
+    """Height of the road along the trajectory: per-bin medians, interpolated (s -> z)."""
+    s0 = np.floor(s_road.min())
+    uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
+    centres = s0 + (uniq + 0.5) * ds
+    return lambda s: np.interp(s, centres, med)
+
+
 def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, walk_code,
                  min_slope=0.035, max_slope=0.14, min_rise_m=0.15, min_run_m=2.0, road_clearance_m=0.5,
                  radius_m=0.2, cross_allowance=0.025):
@@ -43,7 +51,8 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     s : (N,) station along the trajectory; tangent_xy : (N, 2) trajectory direction at each point
     index, distance : k-nearest-neighbour graph
     min_slope, max_slope : fractions of the running slope relative to the street grade
-    min_rise_m, min_run_m : a ramp rises at least this much over at least this run
+    min_rise_m, min_run_m : a ramp rises at least this much (relative to the street) over at
+        least this run
     road_clearance_m : runs closer than this to the road are curb ramps, not ramps
     cross_allowance : cross slope (fraction) that ordinary sidewalks have and that does not count
 
@@ -70,7 +79,11 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
 
     g_mean = np.concatenate(map_chunks(mean_gradient, len(cls), 50_000)).astype(np.float64)
     grade = street_grade(s[road], xyz[road, 2])(s)
-    along = np.einsum("ij,ij->i", g_mean, tangent_xy) - grade
+    # the gradient and the height relative to the street: a sidewalk that follows the
+    # street's grade for 60 m rises as much as a ramp, but is none
+    g_rel = g_mean - grade[:, None] * tangent_xy
+    z_rel = xyz[:, 2] - _street_height(s[road], xyz[road, 2])(s)
+    along = np.einsum("ij,ij->i", g_rel, tangent_xy)
     across = tangent_xy[:, 0] * g_mean[:, 1] - tangent_xy[:, 1] * g_mean[:, 0]
     # sidewalks slope up to ~2 % across for drainage: only slope beyond that counts across
     across_excess = np.maximum(np.abs(across) - cross_allowance, 0.0)
@@ -95,13 +108,13 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     road_tree = cKDTree(xyz[road, :2])
     for pts in np.split(order, cuts):
         p = xyz[pts]
-        direction = g_mean[pts].mean(axis=0)
+        direction = g_rel[pts].mean(axis=0)
         norm = np.linalg.norm(direction)
         if norm == 0:
             continue
         u = p[:, :2] @ (direction / norm)
         run = np.percentile(u, 98) - np.percentile(u, 2)
-        rise = np.percentile(p[:, 2], 98) - np.percentile(p[:, 2], 2)
+        rise = np.percentile(z_rel[pts], 98) - np.percentile(z_rel[pts], 2)
         if run < min_run_m or rise < min_rise_m:
             continue
         d_road, _ = road_tree.query(p[:, :2], k=1, distance_upper_bound=road_clearance_m)

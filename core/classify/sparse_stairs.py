@@ -98,7 +98,7 @@ def _period(values, periods):
 
 def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
-                         min_area_m2=1.0, min_points=60, min_on_profile=0.7, min_risers=2,
+                         min_area_m2=1.0, min_points=60, min_on_profile=0.7, min_risers=3,
                          riser_tolerance_m=0.04, tread_tolerance_m=0.02):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
@@ -124,7 +124,9 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     min_on_profile : float
         Share of a candidate's points that must lie on the fitted profile.
     min_risers : int
-        Fewest risers that hold points.
+        Fewest risers that hold points. Three: a curb with the strip of road and pavement
+        beside it fits a two-riser profile; nearer stairs of two risers are the height
+        map's (:mod:`.stairs`).
     riser_tolerance_m, tread_tolerance_m : float
         A point within this horizontal distance of a riser's plane (between its levels) is
         on the riser; within this height of a tread's level (over its going), on the tread.
