@@ -142,6 +142,23 @@ def test_curb_faces_refined_to_the_centimetre(face_at):
     assert refined.offset[1] is not lines.offset[1]  # the input lines are not changed
 
 
+def test_curb_face_test_keeps_the_bevel_and_gives_the_edge_to_the_sidewalk():
+    n_s = 10
+    lines = curbs.CurbLines(s0=0.0, ds=1.0, offset={1: np.full(n_s, 4.0), -1: np.full(n_s, np.nan)},
+                            foot_z={1: np.zeros(n_s), -1: np.full(n_s, np.nan)},
+                            top_z={1: np.full(n_s, 0.12), -1: np.full(n_s, np.nan)},
+                            found={1: np.ones(n_s, bool), -1: np.zeros(n_s, bool)})
+    # on the face, on the bevel 1 cm behind it, on the pavement 3.5 cm behind it
+    t = np.array([4.0, 4.01, 4.035])
+    z = np.array([0.06, 0.11, 0.114])
+    s = np.full(3, 5.0)
+    cls = np.full(3, C.CURB, np.uint8)
+    kept, _ = curbs.curb_face_test(s, t, z, cls, lines, 0.04, C.CURB, C.ROAD, C.SIDEWALK)
+    assert list(kept) == [C.CURB] * 3  # the symmetric band alone keeps the pavement's edge
+    out, moved = curbs.curb_face_test(s, t, z, cls, lines, 0.04, C.CURB, C.ROAD, C.SIDEWALK, bevel_m=0.025)
+    assert list(out) == [C.CURB, C.CURB, C.SIDEWALK] and moved == 1
+
+
 def test_width_test_tells_treads_from_sidewalks():
     strip = grid(0, 3, 0, 0.35, 0.03)
     square = grid(10, 13, 0, 3, 0.03)

@@ -231,14 +231,16 @@ def curb_points(s, t, z, lines, band_m=0.12, margin_m=0.006):
     return mask
 
 
-def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_code):
+def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_code, bevel_m=None):
     """Keep the class curb only on the face of a measured curb.
 
     Where the profiles measured a curb line at a point's station (on its side of the
     trajectory), a curb point must lie within *band_m* of the face and between the road
     (foot) and sidewalk (top) levels there; otherwise it goes to the road, when below half
     the curb height, or to the sidewalk. Curb points where no line was measured keep
-    their class.
+    their class. With *bevel_m*, a point more than that behind the face and in the upper
+    half of the curb is on the sidewalk's edge, not on the stone's bevel (the band is
+    symmetric and allows for the line's placement; behind the face only the bevel is curb).
 
     Returns
     -------
@@ -264,6 +266,8 @@ def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_c
         rel = (z[idx] - foot) / (top - foot)
     band = np.broadcast_to(np.asarray(band_m, dtype=np.float64), cls.shape)[idx]
     off_face = measured & ((np.abs(d) > band) | (rel < 0.0) | (rel > 1.0))
+    if bevel_m is not None:
+        off_face |= measured & (d > bevel_m) & (rel >= 0.5)
     cls[idx[off_face & (rel < 0.5)]] = road_code
     cls[idx[off_face & ~(rel < 0.5)]] = sidewalk_code
     return cls, int(off_face.sum())

@@ -112,6 +112,12 @@ class ClassifierParams:
     middle half of the face's height (core/classify/curbs.py refine_faces). The profiles
     place a face to a 5 cm bin, up to 8 cm off, and the curb bands then miss it (benchmark
     curb F1 84.2 -> 88 with it); curbs under 6 cm keep the profile's line."""
+    curb_bevel_m: float = 0.025
+    """With curb_face_refinement (the line is then on the face), a point more than this
+    behind the face and in the upper half of the curb is sidewalk: the curb class is the
+    face and the stone's bevel (METHOD.md section 2), about 2 cm deep, plus 5 mm of noise.
+    Chosen on the benchmark: 0.02 / 0.025 / 0.03 m moved curb F1 of street 2 from 88.7 to
+    90.8 / 91.0 / 90.8 (lowcurb 1: 67.0 / 67.7 / 68.3 from 67.7)."""
     curb_face_band_m: float = 0.04
     """Where a curb line was measured, a point keeps the class curb only within this distance
     of the face and between the road and sidewalk levels there; others go to road (below
@@ -224,6 +230,7 @@ class ClassifierParams:
             "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
+            "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),
             "sparse_stair_min_fit": (0 < self.sparse_stair_min_fit <= 1, "0 < sparse_stair_min_fit <= 1"),
             "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
             "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),
