@@ -191,7 +191,7 @@ def test_unconnected_ground_is_dropped():
     assert list(out) == ["road", "sidewalk", "other", "other"]
 
 
-def _stair_cloud(rng, risers=(0.15, 0.15, 0.15), tread_m=0.30, width_m=1.6, slope=None):
+def _stair_cloud(rng, risers=(0.15, 0.15, 0.15), tread_m=0.30, width_m=1.6, slope=None, sides=False):
     """Sidewalk (64) with, from x = 2 m, either a stair of the given risers (treads 66,
     risers 67, top landing 64) or, with *slope*, a sloping bank (other) behind a 15 cm edging.
     Returns xyz, true class."""
@@ -216,6 +216,11 @@ def _stair_cloud(rng, risers=(0.15, 0.15, 0.15), tread_m=0.30, width_m=1.6, slop
             x, y = grid(x0, x0 + 3.0, -1.5, 3.0) if last else grid(x0, x0 + tread_m, 0.0, width_m)
             pts.append(np.column_stack([x, y, np.full(x.size, z)]))
             cls.append(np.full(x.size, C.SIDEWALK if last else C.TREAD))
+            if sides and not last:  # the flight's side faces (other), from the ground up to the tread
+                X, Z = np.meshgrid(np.arange(x0, x0 + tread_m, 0.03), np.arange(0.0, z, 0.03))
+                for y_side in (-0.005, width_m + 0.005):
+                    pts.append(np.column_stack([X.ravel(), np.full(X.size, y_side), Z.ravel()]))
+                    cls.append(np.full(X.size, C.OTHER))
             x0 += tread_m
     else:
         x, y = grid(2.0, 6.0, -1.5, 3.0)
@@ -238,6 +243,23 @@ def test_stairs_from_height_map_finds_a_sparse_staircase():
     assert tread_f1 > 0.9, tread_f1
     assert riser_f1 > 0.7, riser_f1
     assert not (found.tread & (true == C.SIDEWALK) & (xyz[:, 0] < 1.5)).any()  # the sidewalk stays
+
+
+def test_stairs_from_height_map_leave_the_side_faces():
+    """The side faces of a flight stand between two levels too, but beside them, not
+    between them. Without the test half their points were risers; those of the first
+    step (the ground in front, the tread beside: at right angles) still are."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), sides=True)
+    found = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    side = (true == C.OTHER)
+    assert found.riser[side].mean() < 0.35, found.riser[side].mean()
+    assert not (found.riser & side & (xyz[:, 2] > 0.17)).any()  # above the first step: none
+    riser_f1 = 2 * np.sum(found.riser & (true == C.RISER)) / (found.riser.sum() + (true == C.RISER).sum())
+    assert riser_f1 > 0.6, riser_f1  # the first step's side faces cost precision
 
 
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])

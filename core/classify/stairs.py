@@ -298,6 +298,23 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         best_hi[above], hi_level[above] = zn[above], lv[above]
     code = np.where((lo_level >= 0) & (hi_level >= 0), lo_level * n_levels + hi_level, -1)
     riser_pt = ~tread_pt & (code >= 0) & np.isin(code, pair_set)
+    if riser_pt.any():
+        # a riser's face stands between its levels: the lower one in front, the upper one
+        # behind (the mean offsets of their cells from the point point apart). The side
+        # face of a flight has both beside it, on the stair's side (asking for more than a
+        # right angle between them lost more risers than side faces on the benchmark)
+        off = np.zeros((len(idx), 2, 2))
+        cnt = np.zeros((len(idx), 2))
+        for di, dj in _NEIGHBOURS:
+            i2 = np.clip(ij[:, 0] + di, 0, shape[0] - 1)
+            j2 = np.clip(ij[:, 1] + dj, 0, shape[1] - 1)
+            lv = level[i2, j2]
+            for k, which in enumerate((lo_level, hi_level)):
+                m = riser_pt & (lv == which)
+                off[m, k] += (di, dj)
+                cnt[m, k] += 1
+        mean = off / np.maximum(cnt, 1)[:, :, None]
+        riser_pt &= np.einsum("ij,ij->i", mean[:, 0], mean[:, 1]) <= 0
     # the top riser of a flight whose upper level the scanner did not see: points up to a
     # riser above a stair level with nothing above them in their cell (a wall behind a
     # porch goes on up and is not a riser)
