@@ -253,8 +253,10 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
 
     st.start("topology")
     if params.topology:
+        # the curb graphs too: the profiles' curbs are fixed already, and a riser-or-curb
+        # region they missed (an occluded or low stretch) is a curb between road and
+        # sidewalk (benchmark curb F1 +0.4 to +4.6 per scene; skipping them lost it)
         final, report = topology.verify(prelim, pairs, topology.load_library(params.graph_library or None),
-                                        exclude=("curb",) if params.curb_profiles else (),
                                         area_m2=feat["area_m2"])
         messages.append(f"topology: verified {report['verified']}, rejected {report['rejected']}, "
                         f"{report.get('dropped_unconnected', 0)} elements not connected to the ground dropped")
