@@ -45,7 +45,8 @@ class SparseStairs:
     stair : ndarray (N,) int32, the stair a tread or riser point belongs to, else -1
     n_stairs : int
     risers_per_stair : list of int
-    profiles : list of dict, the fitted (riser_m, going_m, ascent azimuth) per stair
+    profiles : list of dict, per stair the fitted ``riser_m`` and ``going_m``, the ascent as a
+        unit vector ``ascent_xy`` and the ``share`` of its candidate's points on the profile
     """
 
     tread: np.ndarray
@@ -64,7 +65,8 @@ def _window_planes(ij, xy, z, shape, size):
     """
     n_cells = shape[0] * shape[1]
     key = ij[:, 0] * shape[1] + ij[:, 1]
-    # cell-centred coordinates keep the sums well conditioned
+    # coordinates in cells from the grid's origin (hundreds at most): in float64 the
+    # moments E[x^2] - E[x]^2 keep far more precision than a cell needs
     x, y = xy[:, 0], xy[:, 1]
     sums = {}
     for name, w in (("n", None), ("x", x), ("y", y), ("z", z), ("xx", x * x), ("yy", y * y), ("xy", x * y),
