@@ -352,6 +352,22 @@ def test_sparse_stairs_fit_a_far_staircase():
         assert f1 > 0.8, (code, f1)
 
 
+def test_sparse_stairs_stand_back_from_the_road():
+    """A candidate within 1 m of road or curb points is no sparse stair (a curb with the
+    road's edge and the pavement can fit a step profile); 2 m away it is."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    rng = np.random.default_rng(11)
+    xyz, _ = _sparse_stair(rng)
+    for gap, found_stairs in ((0.5, 0), (2.0, 1)):
+        road = grid(-6.0, -4.0 - gap, 0, 9, 0.1, z=lambda x, y: 0.0 * x - 0.12)
+        road[:, 0] += 4.0  # its edge ends *gap* in front of the bottom riser at x = 0
+        pts = np.concatenate([xyz, road])
+        avoid = np.r_[np.zeros(len(xyz), bool), np.ones(len(road), bool)]
+        found = detect_sparse_stairs(pts, ~avoid, avoid=avoid)
+        assert found.n_stairs == found_stairs, gap
+
+
 @pytest.mark.parametrize("bank", ["smooth", "rough"])
 def test_sparse_stairs_ignore_banks(bank):
     """A 42 % bank as steep as the stair, sampled as sparsely: smooth, or rough as a

@@ -383,7 +383,7 @@ def _stairs_from_levels(xyz, cls, labels, params):
 
         sparse = detect_sparse_stairs(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER)),
                                       riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
-                                      min_on_profile=params.sparse_stair_min_fit)
+                                      min_on_profile=params.sparse_stair_min_fit, avoid=np.isin(cls, (C.ROAD, C.CURB)))
         cls[sparse.tread] = C.TREAD
         cls[sparse.riser] = C.RISER
         on = sparse.stair >= 0

@@ -101,7 +101,7 @@ def _period(values, periods):
 def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
                          min_area_m2=1.0, min_points=60, min_on_profile=0.7, min_risers=3,
-                         riser_tolerance_m=0.04, tread_tolerance_m=0.02):
+                         riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
     Parameters
@@ -132,6 +132,10 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     riser_tolerance_m, tread_tolerance_m : float
         A point within this horizontal distance of a riser's plane (between its levels) is
         on the riser; within this height of a tread's level (over its going), on the tread.
+    avoid : ndarray (N,) bool, optional
+        Points (road and curbs) no candidate may come within *avoid_distance_m* of: a stair
+        seen this sparsely stands back from the road, while a curb with the road's edge and
+        the pavement behind it can fit a step profile of three risers in a sparse scan.
 
     Returns
     -------
@@ -160,9 +164,20 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     occupied[ij[:, 0], ij[:, 1]] = True
     steep = (occupied & (slope >= slope_min) & (slope <= slope_max) & (rough >= rough_min_m)
              & (rough <= rough_max_m))
+    if avoid is not None and avoid.any():
+        # cells within avoid_distance_m of a road or curb point take no part
+        a_ij = np.floor((xyz[avoid, :2] - origin) / cell_m).astype(np.int64)
+        inside = (a_ij[:, 0] >= 0) & (a_ij[:, 0] < shape[0]) & (a_ij[:, 1] >= 0) & (a_ij[:, 1] < shape[1])
+        near = np.zeros(shape, bool)
+        near[a_ij[inside, 0], a_ij[inside, 1]] = True
+        near = ndimage.binary_dilation(near, iterations=int(np.ceil(avoid_distance_m / cell_m)))
+    else:
+        near = np.zeros(shape, bool)
     comp, n_comp = ndimage.label(steep, structure=np.ones((3, 3)))
     if n_comp == 0:
         return empty
+    touches = np.zeros(n_comp + 1, bool)
+    touches[np.unique(comp[near & (comp > 0)])] = True
     area = np.bincount(comp.ravel(), minlength=n_comp + 1) * cell_m ** 2
     # each candidate takes the points of its cells and of the cells around them
     grown = ndimage.grey_dilation(comp, size=(3, 3))
@@ -183,7 +198,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     grad_b = np.bincount(lab, weights=b[steep], minlength=n_comp + 1) / np.maximum(n_grad, 1)
     for c in range(1, n_comp + 1):  # a loop over candidates (a few per street), not points
         members = order[bounds[c]:bounds[c + 1]]
-        if area[c] < min_area_m2 or len(members) < min_points:
+        if area[c] < min_area_m2 or len(members) < min_points or touches[c]:
             continue
         ga, gb = grad_a[c], grad_b[c]
         s = np.hypot(ga, gb)
