@@ -371,10 +371,7 @@ def _stairs_from_levels(xyz, cls, labels, params):
                           min_width_m=params.stair_min_width_m)
     cls = cls.copy()
     labels = labels.copy()
-    cls[found.tread] = C.TREAD
-    cls[found.riser] = C.RISER
-    on = found.stair >= 0
-    labels[on] = labels.max() + 1 + found.stair[on]
+    _add_stairs(cls, labels, found)
     contacts = f" ({', '.join(str(k) for k in found.risers_per_stair)} riser contacts)" if found.n_stairs else ""
     msg = (f"stairs: {found.n_stairs} found in the height map{contacts}; "
            f"{int(found.tread.sum())} tread and {int(found.riser.sum())} riser points")
@@ -384,16 +381,23 @@ def _stairs_from_levels(xyz, cls, labels, params):
         sparse = detect_sparse_stairs(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER)),
                                       riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
                                       min_on_profile=params.sparse_stair_min_fit, avoid=np.isin(cls, (C.ROAD, C.CURB)))
-        cls[sparse.tread] = C.TREAD
-        cls[sparse.riser] = C.RISER
-        on = sparse.stair >= 0
-        labels[on] = labels.max() + 1 + sparse.stair[on]
-        fits = "; ".join(f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
-                         f"{f['share'] * 100:.0f} % of points on the profile"
-                         for k, f in zip(sparse.risers_per_stair, sparse.profiles))
-        msg += (f"; {sparse.n_stairs} sparse stair(s) fitted by a step profile" + (f" ({fits})" if fits else "")
-                + (f", {int(sparse.tread.sum())} tread and {int(sparse.riser.sum())} riser points" if fits else ""))
+        _add_stairs(cls, labels, sparse)
+        msg += f"; {sparse.n_stairs} sparse stair(s) fitted by a step profile"
+        if sparse.n_stairs:
+            fits = "; ".join(f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
+                             f"{f['share'] * 100:.0f} % of points on the profile"
+                             for k, f in zip(sparse.risers_per_stair, sparse.profiles))
+            msg += f" ({fits}), {int(sparse.tread.sum())} tread and {int(sparse.riser.sum())} riser points"
     return cls, labels, msg
+
+
+def _add_stairs(cls, labels, found):
+    """In place: the treads and risers of *found* (a stair detection) into *cls*, each of its
+    stairs a new region in *labels*."""
+    cls[found.tread] = C.TREAD
+    cls[found.riser] = C.RISER
+    on = found.stair >= 0
+    labels[on] = labels.max() + 1 + found.stair[on]
 
 
 def _pseudo_trajectory(road_xy):

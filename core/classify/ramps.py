@@ -15,15 +15,20 @@ from .segmentation import connected_components_within, group_median
 __all__ = ["street_grade", "detect_ramps"]
 
 
+def _street_profile(s_road, z_road, ds):
+    """Median road height per *ds* bin along the trajectory: (bin centres, heights)."""
+    s0 = np.floor(s_road.min())
+    uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
+    return s0 + (uniq + 0.5) * ds, med
+
+
 def street_grade(s_road, z_road, ds=2.0, smooth=5):
     """Grade dz/ds of the road along the trajectory: per-bin medians, differentiated.
 
     Returns a function s -> grade (fraction).
     """
-    s0 = np.floor(s_road.min())
-    uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
-    centres = s0 + (uniq + 0.5) * ds
-    if len(uniq) < 3:
+    centres, med = _street_profile(s_road, z_road, ds)
+    if len(centres) < 3:
         return lambda s: np.zeros(np.shape(s))
     grade = np.gradient(med, centres)
     if smooth > 1 and len(grade) >= smooth:
@@ -34,9 +39,7 @@ def street_grade(s_road, z_road, ds=2.0, smooth=5):
 
 def _street_height(s_road, z_road, ds=2.0):
     """Height of the road along the trajectory: per-bin medians, interpolated (s -> z)."""
-    s0 = np.floor(s_road.min())
-    uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
-    centres = s0 + (uniq + 0.5) * ds
+    centres, med = _street_profile(s_road, z_road, ds)
     return lambda s: np.interp(s, centres, med)
 
 

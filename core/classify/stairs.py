@@ -82,6 +82,17 @@ def _low_surface(ij, z, shape, percentile, max_spread_m):
     return grid.reshape(shape), occupied.reshape(shape)
 
 
+def _fill_empty(grid, occupied, fill_cells):
+    """In place: empty cells (no point at all) within *fill_cells* of a measured cell take
+    its height (sparse treads and pavement far from the scanner). Occupied cells left
+    empty by the spread test hold a face and stay empty, a barrier between levels."""
+    if fill_cells <= 0:
+        return
+    dist, (ii, jj) = ndimage.distance_transform_edt(~np.isfinite(grid), return_indices=True)
+    fill = ~occupied & (dist <= fill_cells)
+    grid[fill] = grid[ii[fill], jj[fill]]
+
+
 def _shifted(a, di, dj, fill):
     """a[i + di, j + dj] at (i, j), *fill* outside."""
     out = np.full_like(a, fill)
@@ -163,12 +174,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     ij = np.floor((p[:, :2] - origin) / cell_m).astype(np.int64)
     shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
     grid, occupied = _low_surface(ij, p[:, 2], shape, percentile, cell_max_spread_m)
-    measured = np.isfinite(grid)
-    if fill_cells > 0:
-        dist, (ii, jj) = ndimage.distance_transform_edt(~measured, return_indices=True)
-        fill = ~occupied & (dist <= fill_cells)
-        grid[fill] = grid[ii[fill], jj[fill]]
-        del dist, ii, jj
+    _fill_empty(grid, occupied, fill_cells)
 
     level, n_levels = grid_levels(grid, level_tolerance_m)
     if n_levels < 2:
@@ -303,18 +309,17 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         # behind (the mean offsets of their cells from the point point apart). The side
         # face of a flight has both beside it, on the stair's side (asking for more than a
         # right angle between them lost more risers than side faces on the benchmark)
-        off = np.zeros((len(idx), 2, 2))
-        cnt = np.zeros((len(idx), 2))
+        r = np.flatnonzero(riser_pt)
+        off = np.zeros((len(r), 2, 2))
+        cnt = np.zeros((len(r), 2))
         for di, dj in _NEIGHBOURS:
-            i2 = np.clip(ij[:, 0] + di, 0, shape[0] - 1)
-            j2 = np.clip(ij[:, 1] + dj, 0, shape[1] - 1)
-            lv = level[i2, j2]
-            for k, which in enumerate((lo_level, hi_level)):
-                m = riser_pt & (lv == which)
+            lv = level[np.clip(ij[r, 0] + di, 0, shape[0] - 1), np.clip(ij[r, 1] + dj, 0, shape[1] - 1)]
+            for k, which in enumerate((lo_level[r], hi_level[r])):
+                m = lv == which
                 off[m, k] += (di, dj)
                 cnt[m, k] += 1
         mean = off / np.maximum(cnt, 1)[:, :, None]
-        riser_pt &= np.einsum("ij,ij->i", mean[:, 0], mean[:, 1]) <= 0
+        riser_pt[r] = np.einsum("ij,ij->i", mean[:, 0], mean[:, 1]) <= 0
     # the top riser of a flight whose upper level the scanner did not see: points up to a
     # riser above a stair level with nothing above them in their cell (a wall behind a
     # porch goes on up and is not a riser)

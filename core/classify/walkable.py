@@ -13,10 +13,9 @@ ramps and stairs are untouched, and only floor points (not the faces of walls or
 Complexity: O(N log N) (sorts), O(C reach^2) for the levels over the C cells.
 """
 import numpy as np
-from scipy import ndimage
 
 from ..geometry import floor_points, grid_levels
-from .stairs import _low_surface
+from .stairs import _fill_empty, _low_surface
 
 __all__ = ["walkable_levels"]
 
@@ -75,11 +74,7 @@ def walkable_levels(xyz, candidate, walkable, cell_m=0.1, tolerance_m=0.03, reac
     # cells holding only faces stay empty (a barrier between levels); truly empty ones fill
     occupied = np.zeros(shape, bool)
     occupied[ij[:, 0], ij[:, 1]] = True
-    if fill_cells > 0:
-        dist, (ii, jj) = ndimage.distance_transform_edt(~np.isfinite(grid), return_indices=True)
-        fill = ~occupied & (dist <= fill_cells)
-        grid[fill] = grid[ii[fill], jj[fill]]
-        del dist, ii, jj
+    _fill_empty(grid, occupied, fill_cells)
     level, n_levels = grid_levels(grid, tolerance_m, reach=reach)
     if n_levels == 0:
         return out
