@@ -159,6 +159,47 @@ def test_curb_face_test_keeps_the_bevel_and_gives_the_edge_to_the_sidewalk():
     assert list(out) == [C.CURB, C.CURB, C.SIDEWALK] and moved == 1
 
 
+def test_curb_face_column_takes_the_foot_of_the_face():
+    """The face's lowest points are at road height and the segmentation gives them to the
+    road; on a refined face they are curb, and the road's row 2 cm in front of the face,
+    which a curb region took, goes back to the road."""
+    face_at = 4.5
+    road = grid(0, 30, -3.52, face_at - 0.015, 0.05, z=lambda x, y: 0.0 * x, noise=0.003)
+    side = grid(0, 30, face_at + 0.01, 7, 0.05, z=lambda x, y: 0.12 + 0.0 * x, noise=0.003)
+    face = wall(0, 30, face_at, -0.005, 0.12, 0.01, noise=0.003)
+    stray = road[(road[:, 1] > face_at - 0.03)]   # the road's row nearest the face, 2 cm in front
+    traj = np.array([[0.0, 0.0], [30.0, 0.0]])
+    xyz = np.concatenate([road, side, face])
+    s, t = curbs.trajectory_frame(xyz[:, :2], traj)
+    ground = np.arange(len(road) + len(side))
+    lines = curbs.refine_faces(curbs.find_curb_lines(s[ground], t[ground], xyz[ground, 2]), s, t, xyz[:, 2])
+    assert lines.refined[1].mean() > 0.9 and not lines.refined[-1].any()
+    is_face = np.arange(len(xyz)) >= len(road) + len(side)
+    foot = is_face & (xyz[:, 2] < 0.02)
+    cls = np.where(is_face, C.CURB, C.SIDEWALK).astype(np.uint8)
+    cls[:len(road)] = C.ROAD
+    cls[foot] = C.ROAD                      # as the segmentation leaves them
+    near_road = np.zeros(len(xyz), bool)
+    near_road[:len(road)] = road[:, 1] > face_at - 0.03
+    cls[near_road] = C.CURB                 # a curb region that took the road's last row
+    assert len(stray) == near_road.sum() > 100
+    kw = dict(bevel_m=0.025, column_from=(C.ROAD, C.OTHER, C.SIDEWALK), column_foot_front_m=0.005)
+    out, moved = curbs.curb_face_test(s, t, xyz[:, 2], cls, lines, 0.04, C.CURB, C.ROAD, C.SIDEWALK,
+                                      column_m=0.015, **kw)
+    assert (out[foot] == C.CURB).mean() > 0.9
+    assert (out[near_road] == C.ROAD).all()
+    assert (out[:len(road)][~near_road[:len(road)]] == C.ROAD).all()
+    # the pavement from the column on stays sidewalk (its first row, 1 cm behind, is the bevel)
+    assert (out[len(road):len(road) + len(side)][side[:, 1] > face_at + 0.02] == C.SIDEWALK).all()
+    # without the column (or on an unrefined line) the foot stays road
+    plain, _ = curbs.curb_face_test(s, t, xyz[:, 2], cls, lines, 0.04, C.CURB, C.ROAD, C.SIDEWALK, bevel_m=0.025)
+    assert (plain[foot] == C.ROAD).all() and (plain[near_road] == C.CURB).mean() > 0.3  # (rel >= 0 kept)
+    unrefined = curbs.CurbLines(lines.s0, lines.ds, lines.offset, lines.foot_z, lines.top_z, lines.found)
+    same, _ = curbs.curb_face_test(s, t, xyz[:, 2], cls, unrefined, 0.04, C.CURB, C.ROAD, C.SIDEWALK,
+                                   column_m=0.015, **kw)
+    assert (same[foot] == C.ROAD).all()
+
+
 def test_width_test_tells_treads_from_sidewalks():
     strip = grid(0, 3, 0, 0.35, 0.03)
     square = grid(10, 13, 0, 3, 0.03)
@@ -449,3 +490,42 @@ def test_ramps_rise_relative_to_the_street():
         assert on[part].mean() > 0.7
     assert on[strip(x, y)].mean() < 0.01
     assert on[~ramp_zone(x, y) & (cls == C.SIDEWALK)].mean() < 0.01
+
+
+def test_ramps_ignore_the_foot_of_a_wall():
+    """A terrace 0.32 m above the sidewalk, its wall along the pavement, and a ramp of
+    6.4 % down from it. The normals at the wall's foot lean away from the wall (a wide
+    neighbourhood, a sparse wall: as at 10 m from the scanner), a 4-10 % "slope" along 20 m
+    of pavement that joins the ramp's run (a third of the foot was ramp with the mean
+    normal); the gradient of the walkable points alone is flat there."""
+    from urban_ground.core.classify.ramps import detect_ramps
+
+    terrace_z, foot_y = 0.12 + 0.06 + 0.32, 6.0
+    terrace = lambda x, y: (y >= foot_y) & (x >= 10) & (x < 30)  # noqa: E731
+    ramp_zone = lambda x, y: (y >= foot_y) & (y < 8.0) & (x >= 30) & (x < 35)  # noqa: E731
+
+    def z(x, y):
+        pave = np.where(y > 3.0, 0.12 + 0.02 * (y - 3.0), 0.0)
+        ramp = terrace_z - (x - 30) / 5 * (terrace_z - pave)
+        return np.where(terrace(x, y), terrace_z, np.where(ramp_zone(x, y), ramp, pave))
+
+    ground = grid(0, 45, -3.0, 9.0, 0.05, z=z)
+    keep = ~((ground[:, 1] >= 8.0) & (ground[:, 0] >= 30) & (ground[:, 0] < 35))  # the ramp's side is open
+    ground = ground[keep | (ground[:, 1] < foot_y)]
+    x0 = np.arange(10, 30, 0.1)
+    zz = np.arange(0.18, terrace_z, 0.1)
+    wx, wz = np.meshgrid(x0, zz, indexing="ij")
+    wall_pts = np.column_stack([wx.ravel(), np.full(wx.size, foot_y - 0.005), wz.ravel()])
+    xyz = np.concatenate([ground, wall_pts])
+    cls = np.where(xyz[:, 1] > 3.0, C.SIDEWALK, C.ROAD).astype(np.uint8)
+    cls[len(ground):] = C.OTHER
+    nb = knn(xyz, 100)
+    normals, _ = pca_normals(xyz, nb.index)
+    on = detect_ramps(xyz, cls, normals, xyz[:, 0].copy(), np.tile([1.0, 0.0], (len(xyz), 1)), nb.index,
+                      nb.distance, C.ROAD, C.SIDEWALK)
+    x, y = xyz[:, 0], xyz[:, 1]
+    walk = cls == C.SIDEWALK
+    foot = walk & (y < foot_y) & (y > foot_y - 0.3) & (x > 11) & (x < 29)
+    assert on[walk & ramp_zone(x, y) & (x > 30.3) & (x < 34.7)].mean() > 0.7
+    assert on[foot].mean() < 0.05
+    assert on[walk & ~ramp_zone(x, y)].mean() < 0.01

@@ -280,8 +280,12 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
         band = np.maximum(params.curb_face_band_m, spacing) if params.adapt_to_density else params.curb_face_band_m
         cls, n_moved = curbs.curb_face_test(frame[0], frame[1], xyz[:, 2], cls, curb_lines, band,
                                             C.CURB, C.ROAD, C.SIDEWALK,
-                                            bevel_m=params.curb_bevel_m if params.curb_face_refinement else None)
-        messages.append(f"curb faces: {n_moved} curb points off the measured face moved to road or sidewalk")
+                                            bevel_m=params.curb_bevel_m if params.curb_face_refinement else None,
+                                            column_m=(params.curb_face_column_m if params.curb_face_refinement
+                                                      else None),
+                                            column_from=(C.ROAD, C.OTHER, C.SIDEWALK, C.UNCLASSIFIED),
+                                            column_foot_front_m=params.curb_face_foot_front_m)
+        messages.append(f"curb faces: {n_moved} points moved onto or off the measured curb faces")
     if params.detect_ramps:
         from . import ramps
 

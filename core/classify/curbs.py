@@ -43,7 +43,8 @@ class CurbLines:
 
     offset[side] : (S,) distance of the curb face from the trajectory (m, positive), NaN
     where the side has no curb; foot_z/top_z: road and sidewalk level beside it; found:
-    bins where a step was measured (not interpolated).
+    bins where a step was measured (not interpolated); refined: bins whose offset was put
+    on the face's points by :func:`refine_faces` (None before).
     """
 
     s0: float
@@ -52,6 +53,16 @@ class CurbLines:
     foot_z: dict
     top_z: dict
     found: dict
+    refined: dict = None
+
+    def refined_at(self, side, s):
+        """Whether the line at stations *s* was refined onto its face (False outside)."""
+        if self.refined is None:
+            return np.zeros(np.shape(s), dtype=bool)
+        flags = self.refined[side]
+        k = np.floor((np.asarray(s) - self.s0) / self.ds).astype(np.int64)
+        inside = (k >= 0) & (k < len(flags))
+        return inside & flags[np.clip(k, 0, len(flags) - 1)]
 
     def at(self, side, s, what="offset"):
         arr = getattr(self, "offset" if what == "offset" else what)[side]
@@ -165,7 +176,8 @@ def refine_faces(lines, s, t, z, search_m=0.15, min_points=3, min_height_m=0.06)
     CurbLines, a copy
     """
     out = CurbLines(s0=lines.s0, ds=lines.ds, offset={k: v.copy() for k, v in lines.offset.items()},
-                    foot_z=lines.foot_z, top_z=lines.top_z, found=lines.found)
+                    foot_z=lines.foot_z, top_z=lines.top_z, found=lines.found,
+                    refined={side: np.zeros(len(v), dtype=bool) for side, v in lines.offset.items()})
     sb = np.floor((s - lines.s0) / lines.ds).astype(np.int64)
     for side in (1, -1):
         off = out.offset[side]
@@ -184,6 +196,7 @@ def refine_faces(lines, s, t, z, search_m=0.15, min_points=3, min_height_m=0.06)
         count = np.bincount(k[face], minlength=n_s)[bins]
         ok = count >= min_points
         off[bins[ok]] = med[ok]
+        out.refined[side][bins[ok]] = True
     return out
 
 
@@ -231,7 +244,8 @@ def curb_points(s, t, z, lines, band_m=0.12, margin_m=0.006):
     return mask
 
 
-def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_code, bevel_m=None):
+def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_code, bevel_m=None,
+                   column_m=None, column_from=(), column_foot_front_m=None):
     """Keep the class curb only on the face of a measured curb.
 
     Where the profiles measured a curb line at a point's station (on its side of the
@@ -242,32 +256,59 @@ def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_c
     half of the curb is on the sidewalk's edge, not on the stone's bevel (the band is
     symmetric and allows for the line's placement; behind the face only the bevel is curb).
 
+    With *column_m*, where the line was refined onto the face's points
+    (:func:`refine_faces`), the face is known to about a centimetre: a point of a class in
+    *column_from* within *column_m* of it, from the foot (less *column_m*) up to the top, is
+    on the face and becomes curb (the face's lowest centimetres are at road height, and the
+    segmentation gives them to the road or to nothing); a curb point more than *column_m*
+    in front of the face and in its lower half is road. In the face's lowest quarter the
+    column begins *column_foot_front_m* in front of the line (there road and face points
+    are at one height, and the road's can lie 1-2 cm in front of the face).
+
     Returns
     -------
     cls : ndarray (N,) uint8, a copy
     moved : int
+        Points whose class changed.
     """
     cls = cls.copy()
-    idx = np.flatnonzero(cls == curb_code)
+    sel = cls == curb_code
+    if column_m is not None and len(column_from):
+        sel |= np.isin(cls, column_from)
+    idx = np.flatnonzero(sel)
     if not len(idx):
         return cls, 0
     side = np.where(t[idx] >= 0, 1, -1)
     off = np.full(len(idx), np.nan)
     foot = np.full(len(idx), np.nan)
     top = np.full(len(idx), np.nan)
+    refined = np.zeros(len(idx), dtype=bool)
     for sd in (1, -1):
         m = side == sd
         off[m] = lines.at(sd, s[idx[m]])
         foot[m] = lines.at(sd, s[idx[m]], "foot_z")
         top[m] = lines.at(sd, s[idx[m]], "top_z")
+        refined[m] = lines.refined_at(sd, s[idx[m]])
     measured = np.isfinite(off) & np.isfinite(foot) & np.isfinite(top) & (top > foot)
     d = t[idx] * side - off  # > 0 behind the face, on the sidewalk side
     with np.errstate(invalid="ignore", divide="ignore"):
         rel = (z[idx] - foot) / (top - foot)
+    is_curb = cls[idx] == curb_code
     band = np.broadcast_to(np.asarray(band_m, dtype=np.float64), cls.shape)[idx]
-    off_face = measured & ((np.abs(d) > band) | (rel < 0.0) | (rel > 1.0))
+    off_face = is_curb & measured & ((np.abs(d) > band) | (rel < 0.0) | (rel > 1.0))
     if bevel_m is not None:
-        off_face |= measured & (d > bevel_m) & (rel >= 0.5)
+        off_face |= is_curb & measured & (d > bevel_m) & (rel >= 0.5)
+    on_column = np.zeros(len(idx), dtype=bool)
+    if column_m is not None:
+        column = measured & refined
+        with np.errstate(invalid="ignore"):
+            front = np.where(rel < 0.25, column_foot_front_m if column_foot_front_m is not None else column_m,
+                             column_m)
+            on_column = column & (d >= -front) & (d <= column_m) & (z[idx] >= foot - column_m) & (rel <= 1.0)
+            off_face |= is_curb & column & (d < -column_m) & (rel < 0.5)
+        off_face &= ~on_column
     cls[idx[off_face & (rel < 0.5)]] = road_code
     cls[idx[off_face & ~(rel < 0.5)]] = sidewalk_code
-    return cls, int(off_face.sum())
+    promote = on_column & ~is_curb
+    cls[idx[promote]] = curb_code
+    return cls, int(off_face.sum() + promote.sum())

@@ -118,6 +118,21 @@ class ClassifierParams:
     face and the stone's bevel (METHOD.md section 2), about 2 cm deep, plus 5 mm of noise.
     Chosen on the benchmark: 0.02 / 0.025 / 0.03 m moved curb F1 of street 2 from 88.7 to
     90.8 / 91.0 / 90.8 (lowcurb 1: 67.0 / 67.7 / 68.3 from 67.7)."""
+    curb_face_column_m: float = 0.015
+    """With curb_face_refinement, a point within this distance of a refined face, from the
+    road up to the sidewalk level, is curb whatever the segmentation made of it, and a curb
+    point further in front of the face and in its lower half is road. The refined line is
+    the median of the face's points, and they lie within -0.9 / +0.7 cm of it (5th-95th
+    percentile, street 2). The face's lowest centimetres are at road height, where the
+    segmentation gives them to the road or to no region (street 2 lost 1 900 curb points
+    so). Benchmark curb F1 91.0 -> 94.4 with 0.015 m and curb_face_foot_front_m 0.005
+    (0.010 / 0.020 m: 94.3 / 94.3)."""
+    curb_face_foot_front_m: float = 0.005
+    """In the lowest quarter of a refined face, a point joins the curb only from this
+    distance in front of the face line backwards: there the face's points and the road's
+    are at the same height, and where the scan's rows reach the face the road's lie 1-2 cm
+    in front of it. Chosen on the benchmark: 0.015 (the whole column) / 0.005 / 0 m gave
+    curb F1 92.8 / 94.4 / 93.7."""
     curb_face_band_m: float = 0.04
     """Where a curb line was measured, a point keeps the class curb only within this distance
     of the face and between the road and sidewalk levels there; others go to road (below
@@ -231,6 +246,9 @@ class ClassifierParams:
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
             "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),
+            "curb_face_column_m": (0 < self.curb_face_column_m <= 0.1, "0 < curb_face_column_m <= 0.1"),
+            "curb_face_foot_front_m": (0 <= self.curb_face_foot_front_m <= self.curb_face_column_m,
+                                       "0 <= curb_face_foot_front_m <= curb_face_column_m"),
             "sparse_stair_min_fit": (0 < self.sparse_stair_min_fit <= 1, "0 < sparse_stair_min_fit <= 1"),
             "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
             "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),

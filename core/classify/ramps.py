@@ -12,7 +12,7 @@ import numpy as np
 
 from .segmentation import connected_components_within, group_median
 
-__all__ = ["street_grade", "detect_ramps"]
+__all__ = ["street_grade", "walk_gradient", "detect_ramps"]
 
 
 def _street_profile(s_road, z_road, ds):
@@ -43,6 +43,63 @@ def _street_height(s_road, z_road, ds=2.0):
     return lambda s: np.interp(s, centres, med)
 
 
+def walk_gradient(xyz, walk, normals, index, distance, radius_m=0.2, min_points=6):
+    """Surface gradient (dz/dx, dz/dy) of every point from its walkable neighbours.
+
+    A least-squares plane z = a x + b y + c through the point and its neighbours within
+    *radius_m* that are walkable too. The PCA normal of a point at the foot of a wall leans
+    away from the wall (its neighbourhood holds wall points), which read as a 4-10 % slope
+    along a terrace's edge; the plane through the walkable points alone is flat there.
+    Where fewer than *min_points* walkable neighbours span two directions (one scan line),
+    the gradient of the mean normal is used instead.
+
+    Parameters
+    ----------
+    xyz : (N, 3); walk : (N,) bool; normals : (N, 3) unit
+    index, distance : (N, k) k-nearest-neighbour graph
+
+    Returns
+    -------
+    gradient : (N, 2) float64, zero where not walkable
+
+    O(N k).
+    """
+    from ..parallel import map_chunks
+
+    nz = np.maximum(np.abs(normals[:, 2]), 1e-3)
+    g_normal = (-normals[:, :2] / nz[:, None] * np.sign(normals[:, 2:3] + 1e-12)).astype(np.float32)
+
+    rows = np.flatnonzero(walk)
+
+    def fit(sl):
+        sl = rows[sl]
+        nbr = index[sl]
+        w = (walk[nbr] & (distance[sl] < radius_m)).astype(np.float64)
+        d = xyz[nbr] - xyz[sl][:, None, :]          # (c, k, 3), relative to the point
+        n = w.sum(axis=1) + 1.0                          # the point itself at d = 0
+        mean = np.einsum("ck,cki->ci", w, d) / n[:, None]
+        dc = d - mean[:, None, :]
+        sxx = np.einsum("ck,ck,ck->c", w, dc[..., 0], dc[..., 0]) + mean[:, 0] ** 2
+        syy = np.einsum("ck,ck,ck->c", w, dc[..., 1], dc[..., 1]) + mean[:, 1] ** 2
+        sxy = np.einsum("ck,ck,ck->c", w, dc[..., 0], dc[..., 1]) + mean[:, 0] * mean[:, 1]
+        sxz = np.einsum("ck,ck,ck->c", w, dc[..., 0], dc[..., 2]) + mean[:, 0] * mean[:, 2]
+        syz = np.einsum("ck,ck,ck->c", w, dc[..., 1], dc[..., 2]) + mean[:, 1] * mean[:, 2]
+        det = sxx * syy - sxy ** 2
+        # the spread must be two-dimensional: det / trace^2 is 1/4 for a disc, 0 for a line
+        ok = (n >= min_points) & (det > 0.02 * (sxx + syy) ** 2) & (det > 0)
+        safe = np.where(ok, det, 1.0)
+        a = (sxz * syy - syz * sxy) / safe
+        b = (syz * sxx - sxz * sxy) / safe
+        # the mean normal gradient of the walkable neighbours where the fit is not possible
+        gn = (np.einsum("ck,cki->ci", w.astype(np.float32), g_normal[nbr]) + g_normal[sl]) / n[:, None]
+        return np.where(ok[:, None], np.stack([a, b], axis=1), gn)
+
+    out = np.zeros((len(xyz), 2))
+    if len(rows):
+        out[rows] = np.concatenate(map_chunks(fit, len(rows), 50_000))
+    return out
+
+
 def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, walk_code,
                  min_slope=0.035, max_slope=0.14, min_rise_m=0.15, min_run_m=2.0, road_clearance_m=0.5,
                  radius_m=0.2, cross_allowance=0.025):
@@ -67,20 +124,7 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     road = cls == road_code
     if walk.sum() < 50 or road.sum() < 50:
         return np.zeros(len(cls), dtype=bool)
-    nz = np.maximum(np.abs(normals[:, 2]), 1e-3)
-    g = -normals[:, :2] / nz[:, None] * np.sign(normals[:, 2:3] + 1e-12)
-    # average the gradient over walkable neighbours to beat the noise of single normals
-    from ..parallel import map_chunks
-
-    g32 = g.astype(np.float32)
-
-    def mean_gradient(sl):
-        nbr = index[sl]
-        nbw = walk[nbr] & (distance[sl] < radius_m)
-        gsum = np.einsum("ck,cki->ci", nbw.astype(np.float32), g32[nbr]) + g32[sl]
-        return gsum / (nbw.sum(axis=1) + 1)[:, None]
-
-    g_mean = np.concatenate(map_chunks(mean_gradient, len(cls), 50_000)).astype(np.float64)
+    g_mean = walk_gradient(xyz, walk, normals, index, distance, radius_m)
     grade = street_grade(s[road], xyz[road, 2])(s)
     # the gradient and the height relative to the street: a sidewalk that follows the
     # street's grade for 60 m rises as much as a ramp, but is none
@@ -111,11 +155,13 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     road_tree = cKDTree(xyz[road, :2])
     for pts in np.split(order, cuts):
         p = xyz[pts]
-        direction = g_rel[pts].mean(axis=0)
-        norm = np.linalg.norm(direction)
-        if norm == 0:
+        # the run's axis: the principal direction of its gradients, not their mean (a ramp
+        # up and down again is one run whose gradients cancel)
+        g_run = g_rel[pts]
+        eigval, eigvec = np.linalg.eigh(g_run.T @ g_run)
+        if eigval[-1] <= 0:
             continue
-        u = p[:, :2] @ (direction / norm)
+        u = p[:, :2] @ eigvec[:, -1]
         run = np.percentile(u, 98) - np.percentile(u, 2)
         rise = np.percentile(z_rel[pts], 98) - np.percentile(z_rel[pts], 2)
         if run < min_run_m or rise < min_rise_m:
