@@ -461,6 +461,31 @@ def test_walkable_levels_join_far_pavement_and_nothing_else():
         walkable_levels(xyz, sidewalk, sidewalk, reach=0)
 
 
+def test_walkable_levels_on_coarse_cells_join_lines_metres_apart():
+    """A far plaza is single scan lines 1.5 m apart: 0.1 m cells do not bridge them, 1 m
+    cells do; lines of a terrace 0.14 m higher, and a 4 % slope that leaves the plaza's
+    height, do not join."""
+    from urban_ground.core.classify.walkable import walkable_levels
+
+    near = grid(0, 6, 0, 10, 0.04)
+    # scan lines across the plaza (along y), 1.5 m apart, the first 1.5 m from the pavement
+    lines = lambda x0, x1, z: np.concatenate([grid(x, x + 0.01, 0, 10, 0.05, z=z)  # noqa: E731
+                                              for x in np.arange(x0, x1, 1.5)])
+    far = lines(7.5, 30, lambda x, y: 0 * x)
+    terrace = lines(31.5, 45, lambda x, y: 0.14 + 0 * x)
+    bank = lines(-20, -1.5, lambda x, y: 0.04 * (x + 1.5))  # its first line at the plaza's height
+    xyz = np.concatenate([near, far, terrace, bank])
+    sidewalk = np.zeros(len(xyz), bool)
+    sidewalk[: len(near)] = True
+    a, b, c = len(near), len(near) + len(far), len(near) + len(far) + len(terrace)
+    fine = walkable_levels(xyz, np.ones(len(xyz), bool), sidewalk, cell_m=0.1)
+    coarse = walkable_levels(xyz, np.ones(len(xyz), bool), sidewalk, cell_m=1.0)
+    assert fine[a:b].mean() < 0.2
+    assert coarse[a:b].mean() > 0.95
+    assert not coarse[b:c].any()
+    assert coarse[c:].mean() < 0.2
+
+
 def test_ramps_rise_relative_to_the_street():
     """On a street of 6 % grade: a ramp that climbs 0.4 m over 7 m and descends again (its
     descent rises 0.02 m in absolute height) is a ramp both ways; a 1.5 m strip of
@@ -529,3 +554,42 @@ def test_ramps_ignore_the_foot_of_a_wall():
     assert on[walk & ramp_zone(x, y) & (x > 30.3) & (x < 34.7)].mean() > 0.7
     assert on[foot].mean() < 0.05
     assert on[walk & ~ramp_zone(x, y)].mean() < 0.01
+
+
+def test_tree_pits_around_trunks_not_around_poles():
+    """A 1.2 m grate 1 cm proud of a pavement with a 2 % cross slope around a trunk is
+    other; the pavement around it, and around a pole with no grate, stays sidewalk."""
+    from urban_ground.core.classify.tree_pits import find_tree_pits
+
+    def pave(x, y):
+        return 0.12 + 0.02 * y
+
+    ground = grid(0, 20, 0, 4, 0.05, z=pave, noise=0.002)
+    tree, pole = np.array([6.0, 2.0]), np.array([14.0, 2.0])
+    in_plate = (np.abs(ground[:, 0] - tree[0]) < 0.6) & (np.abs(ground[:, 1] - tree[1]) < 0.6)
+    plate_z = pave(*tree) + 0.01
+    # the grate where it stands above the pavement (uphill the pavement hides it)
+    on_plate = in_plate & (plate_z > pave(ground[:, 0], ground[:, 1]))
+    ground[on_plate, 2] = plate_z + RNG.normal(0, 0.002, on_plate.sum())
+
+    def column(centre, radius, z0, height):
+        a, zz = np.meshgrid(np.linspace(0, 2 * np.pi, 24, endpoint=False), np.arange(z0, z0 + height, 0.03))
+        return np.column_stack([centre[0] + radius * np.cos(a.ravel()), centre[1] + radius * np.sin(a.ravel()),
+                                zz.ravel()])
+
+    trunk, post = column(tree, 0.15, plate_z, 3.0), column(pole, 0.05, pave(*pole), 2.5)
+    xyz = np.concatenate([ground, trunk, post])
+    cls = np.full(len(xyz), C.OTHER, np.uint8)
+    cls[: len(ground)] = C.SIDEWALK
+    nb = knn(xyz, 16)
+    pit = find_tree_pits(xyz, cls, C.SIDEWALK, C.OTHER, nb.index, nb.distance)
+    g = pit[: len(ground)]
+    rise = plate_z - pave(ground[:, 0], ground[:, 1])
+    inside = on_plate & (np.hypot(*(ground[:, :2] - tree).T) > 0.2)
+    assert g[inside & (rise >= 0.007)].mean() > 0.9   # where it stands 7 mm proud or more
+    assert g[inside].mean() > 0.6                      # (within 5 mm of the pavement it is not told apart)
+    assert g[~in_plate].mean() < 0.005
+    assert not g[np.hypot(*(ground[:, :2] - pole).T) < 1.5].any()
+    assert not pit[len(ground):].any()
+    with pytest.raises(ValueError, match="ring_m"):
+        find_tree_pits(xyz, cls, C.SIDEWALK, C.OTHER, nb.index, nb.distance, ring_m=(1.6, 1.0))

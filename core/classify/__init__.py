@@ -308,8 +308,30 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
                         f"joined it")
     if params.detect_stairs:
         st.start("stairs")
-        cls, labels, stair_msg = _stairs_from_levels(xyz, cls, labels, params)
+        wall = np.zeros(len(cls), bool)
+        if params.sparse_stairs_without_walls:
+            is_hve = np.asarray(prelim) == "hve"
+            wall = (labels >= 0) & is_hve[np.maximum(labels, 0)]
+        cls, labels, stair_msg = _stairs_from_levels(xyz, cls, labels, params, wall)
         messages.append(stair_msg)
+    if params.walk_levels and params.walk_level_coarse_cell_m > 0:
+        # once more on coarse cells, after the stairs (a 1 m cell holds several treads, and
+        # their lowest would join the pavement): far from the vehicle a plaza is single
+        # scan lines metres apart, which no 0.1 m cell bridges
+        coarse = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER, C.RAMP)),
+                                 cls == C.SIDEWALK, cell_m=params.walk_level_coarse_cell_m,
+                                 tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
+                                 min_share=params.walk_level_min_share) & (cls == C.OTHER)
+        cls[coarse] = C.SIDEWALK
+        messages.append(f"walkable levels, coarse cells: {int(coarse.sum())} more points joined the sidewalk")
+    if params.tree_pits:  # last: the walkable levels would join the grates again
+        from .tree_pits import find_tree_pits
+
+        pit = find_tree_pits(xyz, cls, C.SIDEWALK, C.OTHER, nb.index, nb.distance,
+                             min_rise_m=params.tree_pit_min_rise_m)
+        cls[pit] = C.OTHER
+        if pit.any():
+            messages.append(f"tree pits: {int(pit.sum())} sidewalk points on raised grates around trunks are other")
     st.finish()
     return ClassificationResult(classification=cls, region=labels, region_class=final,
                                 messages=messages, seconds=st.seconds, region_prelim=prelim)
@@ -363,9 +385,11 @@ def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     return final, int(change.sum())
 
 
-def _stairs_from_levels(xyz, cls, labels, params):
+def _stairs_from_levels(xyz, cls, labels, params, wall=None):
     """Add the treads and risers found in the height map (core/classify/stairs.py) to
-    those of the regions; each stair found becomes one region. Returns cls, labels, message."""
+    those of the regions; each stair found becomes one region. *wall*: points of high
+    vertical elements, which a second pass of the sparse stairs leaves out. Returns cls,
+    labels, message."""
     from .stairs import detect_stairs
 
     found = detect_stairs(xyz, ~np.isin(cls, (C.ROAD, C.CURB)), ground=np.isin(cls, (C.SIDEWALK, C.RAMP)),
@@ -382,16 +406,29 @@ def _stairs_from_levels(xyz, cls, labels, params):
     if params.sparse_stairs:
         from .sparse_stairs import detect_sparse_stairs
 
-        sparse = detect_sparse_stairs(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER)),
-                                      riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
-                                      min_on_profile=params.sparse_stair_min_fit, avoid=np.isin(cls, (C.ROAD, C.CURB)))
-        _add_stairs(cls, labels, sparse)
-        msg += f"; {sparse.n_stairs} sparse stair(s) fitted by a step profile"
-        if sparse.n_stairs:
-            fits = "; ".join(f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
-                             f"{f['share'] * 100:.0f} % of points on the profile"
-                             for k, f in zip(sparse.risers_per_stair, sparse.profiles))
-            msg += f" ({fits}), {int(sparse.tread.sum())} tread and {int(sparse.riser.sum())} riser points"
+        passes = [None] if wall is None or not wall.any() else [None, wall]
+        n_sparse, fits, n_tread, n_riser = 0, [], 0, 0
+        for leave_out in passes:
+            # the second pass without the walls: a stair in a recess between walls has 3 x 3
+            # windows that hold wall points, too rough for a stair; the first keeps them, as
+            # a riser coplanar with a wall is in the wall's region
+            cand = ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER))
+            if leave_out is not None:
+                cand &= ~leave_out
+            sparse = detect_sparse_stairs(xyz, cand,
+                                          riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
+                                          min_on_profile=params.sparse_stair_min_fit,
+                                          avoid=np.isin(cls, (C.ROAD, C.CURB)))
+            _add_stairs(cls, labels, sparse)
+            n_sparse += sparse.n_stairs
+            n_tread += int(sparse.tread.sum())
+            n_riser += int(sparse.riser.sum())
+            fits += [f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
+                     f"{f['share'] * 100:.0f} % of points on the profile"
+                     for k, f in zip(sparse.risers_per_stair, sparse.profiles)]
+        msg += f"; {n_sparse} sparse stair(s) fitted by a step profile"
+        if n_sparse:
+            msg += f" ({'; '.join(fits)}), {n_tread} tread and {n_riser} riser points"
     return cls, labels, msg
 
 

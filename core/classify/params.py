@@ -185,6 +185,11 @@ class ClassifierParams:
     it a stair. The far stairs of the benchmark fit 0.78-0.95; a rough 42 % bank (bushes,
     tests/test_classify_steps.py) fits 0.33-0.51 by chance, as points spread at random fall
     in the profile's bands; a candidate of 0.61 in the plaza scene was no stair."""
+    sparse_stairs_without_walls: bool = True
+    """A second pass of the sparse stairs leaves out the points of high vertical elements
+    (walls, facades): a stair in a recess between walls otherwise has 3 x 3 windows that
+    hold wall points, too rough for a stair. The first pass keeps them: a riser coplanar
+    with a wall is in the wall's region (the plaza stairs are found only so)."""
     walk_levels: bool = True
     """Join to the sidewalk the unclassified floor points of height-map levels that are
     mostly sidewalk already (core/classify/walkable.py): pavement near a facade or far from
@@ -198,6 +203,21 @@ class ClassifierParams:
     """Share of a level's floor points that must be sidewalk already for the level to be
     walkable ground (far pavement is mostly unclassified; a car roof or a wall top holds
     no sidewalk)."""
+    walk_level_coarse_cell_m: float = 1.0
+    """A second pass of the walkable levels on cells this large (0 = none): 15-40 m from
+    the vehicle a plaza is single scan lines 1-3 m apart, which no stair_cell_m cell bridges.
+    The levels then follow only slopes up to stair_level_tolerance_m / (reach x cell)
+    = 1 %, so it joins flat far ground and leaves sloping ground to the fine pass."""
+    tree_pits: bool = True
+    """Sidewalk points on a tree grate standing proud of the pavement around a trunk become
+    other (METHOD.md section 2: tree pits are other; core/classify/tree_pits.py). Trunks
+    are thin vertical clusters of other points; the pit is the raised part of the pavement
+    around one, against the pavement's plane on a ring 1.2-1.8 m from the trunk (a 1.5 m grate
+    reaches 1.06 m from its centre)."""
+    tree_pit_min_rise_m: float = 0.005
+    """How far above the pavement's plane a tree pit's 0.1 m cells stand (median). A grate
+    is set about 1 cm proud; the pavement's cells scatter by +-2-3 mm about its plane
+    (range noise 4 mm), so 5 mm parts them."""
     adapt_to_density: bool = True
     """Scale the split radius and raster pixels with the local point spacing where the cloud
     is sparser than they assume (the paper's future work: results fall far from the
@@ -252,6 +272,8 @@ class ClassifierParams:
             "sparse_stair_min_fit": (0 < self.sparse_stair_min_fit <= 1, "0 < sparse_stair_min_fit <= 1"),
             "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
             "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),
+            "walk_level_coarse_cell_m": (0 <= self.walk_level_coarse_cell_m <= 5, "0 <= walk_level_coarse_cell_m <= 5"),
+            "tree_pit_min_rise_m": (0 <= self.tree_pit_min_rise_m < 0.05, "0 <= tree_pit_min_rise_m < 0.05"),
         }
         for name, (ok, rule) in checks.items():
             if not ok:
