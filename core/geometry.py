@@ -1,7 +1,7 @@
 """Small geometric helpers shared by the generator, the classifier and the feature layers."""
 import numpy as np
 
-__all__ = ["resample_polyline", "group_sorted", "group_median", "grid_levels"]
+__all__ = ["resample_polyline", "group_sorted", "group_median", "grid_levels", "near_points"]
 
 
 def resample_polyline(path, step_m):
@@ -179,3 +179,37 @@ def spatial_order(xy, cell_m=1.0):
 
     code = spread(cells[:, 0]) | (spread(cells[:, 1]) << np.uint64(1))
     return np.argsort(code, kind="stable")
+
+
+def near_points(xy, source, distance_m, cell_m=0.25):
+    """Which points of *xy* lie within about *distance_m* of a *source* point (in 2-D).
+
+    On a raster of *cell_m* cells: the cells holding a source point, dilated by a disc of
+    *distance_m* (so the distance is met to a cell). O(N + cells).
+
+    Parameters
+    ----------
+    xy : ndarray (N, 2) float64
+    source : ndarray (N,) bool
+    distance_m, cell_m : float
+
+    Returns
+    -------
+    ndarray (N,) bool
+    """
+    from scipy import ndimage
+
+    if distance_m < 0 or cell_m <= 0:
+        raise ValueError("distance_m must be >= 0 and cell_m positive")
+    out = np.zeros(len(xy), bool)
+    if not source.any():
+        return out
+    origin = xy.min(axis=0)
+    ij = np.floor((xy - origin) / cell_m).astype(np.int64)
+    shape = tuple(ij.max(axis=0) + 1)
+    grid = np.zeros(shape, bool)
+    grid[ij[source, 0], ij[source, 1]] = True
+    r = int(np.ceil(distance_m / cell_m))
+    di, dj = np.mgrid[-r:r + 1, -r:r + 1]
+    grid = ndimage.binary_dilation(grid, structure=di * di + dj * dj <= r * r)
+    return grid[ij[:, 0], ij[:, 1]]

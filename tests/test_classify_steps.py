@@ -593,3 +593,14 @@ def test_tree_pits_around_trunks_not_around_poles():
     assert not pit[len(ground):].any()
     with pytest.raises(ValueError, match="ring_m"):
         find_tree_pits(xyz, cls, C.SIDEWALK, C.OTHER, nb.index, nb.distance, ring_m=(1.6, 1.0))
+
+
+def test_near_points():
+    from urban_ground.core.geometry import near_points
+
+    xy = np.column_stack([np.arange(0, 10, 0.1), np.zeros(100)])
+    near = near_points(xy, xy[:, 0] < 1.0, 2.0)
+    assert near[xy[:, 0] < 2.9].all() and not near[xy[:, 0] > 3.4].any()
+    assert not near_points(xy, np.zeros(100, bool), 2.0).any()
+    with pytest.raises(ValueError):
+        near_points(xy, near, -1.0)

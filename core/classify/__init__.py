@@ -318,7 +318,12 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
         # once more on coarse cells, after the stairs (a 1 m cell holds several treads, and
         # their lowest would join the pavement): far from the vehicle a plaza is single
         # scan lines metres apart, which no 0.1 m cell bridges
-        coarse = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER, C.RAMP)),
+        from ..geometry import near_points
+
+        # not near the road: at a lowered curb the road's level and the pavement's are one,
+        # and unclassified points at road level (under cars, in a sparse scan) would join
+        road_side = near_points(xyz[:, :2], np.isin(cls, (C.ROAD, C.CURB)), params.walk_level_coarse_road_m)
+        coarse = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER, C.RAMP)) & ~road_side,
                                  cls == C.SIDEWALK, cell_m=params.walk_level_coarse_cell_m,
                                  tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
                                  min_share=params.walk_level_min_share) & (cls == C.OTHER)

@@ -208,6 +208,11 @@ class ClassifierParams:
     the vehicle a plaza is single scan lines 1-3 m apart, which no stair_cell_m cell bridges.
     The levels then follow only slopes up to stair_level_tolerance_m / (reach x cell)
     = 1 %, so it joins flat far ground and leaves sloping ground to the fine pass."""
+    walk_level_coarse_road_m: float = 2.0
+    """The coarse pass leaves the points within this distance of road or curb points: at a
+    lowered curb the road's level and the pavement's are one, and unclassified points at
+    road level (under cars, in a sparse scan) would join the sidewalk (in a tiled audit of
+    a coarse scan a 3.5 m curb stretch was lost so). Far plazas lie well beyond."""
     tree_pits: bool = True
     """Sidewalk points on a tree grate standing proud of the pavement around a trunk become
     other (METHOD.md section 2: tree pits are other; core/classify/tree_pits.py). Trunks
@@ -273,6 +278,7 @@ class ClassifierParams:
             "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
             "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),
             "walk_level_coarse_cell_m": (0 <= self.walk_level_coarse_cell_m <= 5, "0 <= walk_level_coarse_cell_m <= 5"),
+            "walk_level_coarse_road_m": (0 <= self.walk_level_coarse_road_m <= 50, "0 <= walk_level_coarse_road_m <= 50"),
             "tree_pit_min_rise_m": (0 <= self.tree_pit_min_rise_m < 0.05, "0 <= tree_pit_min_rise_m < 0.05"),
         }
         for name, (ok, rule) in checks.items():
