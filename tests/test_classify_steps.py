@@ -604,3 +604,23 @@ def test_near_points():
     assert not near_points(xy, np.zeros(100, bool), 2.0).any()
     with pytest.raises(ValueError):
         near_points(xy, near, -1.0)
+
+
+def test_ramps_are_not_longer_than_a_ramp_flight():
+    """A pavement rising 6 % for 25 m beside a flat street is a walk on a grade: a ramp
+    flight runs at most 9-10 m between landings (ramp_max_run_m = 15)."""
+    from urban_ground.core.classify.ramps import detect_ramps
+
+    def z(x, y):
+        return np.where(y > 0.0, 0.12 + 0.06 * np.clip(x - 10, 0, 25), 0.0)
+
+    # a verge of 1 m between the street and the walk (a run touching the road is a curb ramp)
+    xyz = np.concatenate([grid(0, 45, -3.0, 0.0, 0.06, z=z), grid(0, 45, 1.0, 4.0, 0.06, z=z)])
+    cls = np.where(xyz[:, 1] > 0.0, C.SIDEWALK, C.ROAD).astype(np.uint8)
+    nb = knn(xyz, 20)
+    normals, _ = pca_normals(xyz, nb.index)
+    args = (xyz, cls, normals, xyz[:, 0].copy(), np.tile([1.0, 0.0], (len(xyz), 1)), nb.index, nb.distance,
+            C.ROAD, C.SIDEWALK)
+    sloping = (xyz[:, 1] > 1.5) & (xyz[:, 0] > 11) & (xyz[:, 0] < 34)
+    assert not detect_ramps(*args).any()
+    assert detect_ramps(*args, max_run_m=40.0)[sloping].mean() > 0.7

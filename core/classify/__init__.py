@@ -291,7 +291,8 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
 
         s_pts, _, tangent = frame
         on_ramp = ramps.detect_ramps(xyz, cls, normals, s_pts, tangent, nb.index, nb.distance, C.ROAD, C.SIDEWALK,
-                                     params.ramp_min_slope, params.ramp_max_slope, params.ramp_min_rise_m)
+                                     params.ramp_min_slope, params.ramp_max_slope, params.ramp_min_rise_m,
+                                     max_run_m=params.ramp_max_run_m)
         cls[on_ramp] = C.RAMP
         if on_ramp.any():
             messages.append(f"ramps: {int(on_ramp.sum())} points on ramps between levels")

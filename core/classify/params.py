@@ -96,6 +96,11 @@ class ClassifierParams:
     """Largest running slope of a ramp (fraction); steeper walkable ground is not a ramp."""
     ramp_min_rise_m: float = 0.15
     """A ramp joins two levels: it rises at least this much (a curb ramp rises <= the curb)."""
+    ramp_max_run_m: float = 15.0
+    """Longest run (m) of a ramp. A ramp flight runs at most 9-10 m between landings (ADA
+    2010 405.6, ISO 21542); 15 m leaves room for a run measured with its ends. A longer
+    sloping run is a street or walk on a grade: without a trajectory, a crossing street
+    taken for sidewalk on an Amsterdam tile was a 21 m "ramp" of 1.7 % mean grade."""
     normal_radius_m: float = 0.1
     """With adapt_to_density: normals use only the k nearest within max(this, 2.5 x the local
     point spacing), at least 8 of them, so a normal on a 16 cm riser is not averaged with
@@ -262,6 +267,7 @@ class ClassifierParams:
             "ramp_min_slope": (0 < self.ramp_min_slope < self.ramp_max_slope, "0 < ramp_min_slope < ramp_max_slope"),
             "ramp_max_slope": (self.ramp_min_slope < self.ramp_max_slope <= 1, "ramp_min_slope < ramp_max_slope <= 1"),
             "ramp_min_rise_m": (0 <= self.ramp_min_rise_m <= 10, "0 <= ramp_min_rise_m <= 10"),
+            "ramp_max_run_m": (2 <= self.ramp_max_run_m <= 1000, "2 <= ramp_max_run_m <= 1000"),
             "merge_max_offset_m": (0 < self.merge_max_offset_m <= 5, "0 < merge_max_offset_m <= 5"),
             "stair_cell_m": (0.02 <= self.stair_cell_m <= 1, "0.02 <= stair_cell_m <= 1"),
             "stair_level_tolerance_m": (0 < self.stair_level_tolerance_m < self.stair_riser_min_m, "0 < stair_level_tolerance_m < stair_riser_min_m"),

@@ -102,7 +102,7 @@ def walk_gradient(xyz, walk, normals, index, distance, radius_m=0.2, min_points=
 
 def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, walk_code,
                  min_slope=0.035, max_slope=0.14, min_rise_m=0.15, min_run_m=2.0, road_clearance_m=0.5,
-                 radius_m=0.2, cross_allowance=0.025):
+                 radius_m=0.2, cross_allowance=0.025, max_run_m=15.0, min_cover=0.6, cover_cell_m=0.25):
     """Points of *walk_code* that lie on a ramp.
 
     Parameters
@@ -113,6 +113,10 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     min_slope, max_slope : fractions of the running slope relative to the street grade
     min_rise_m, min_run_m : a ramp rises at least this much (relative to the street) over at
         least this run
+    max_run_m : a longer run is a sloping street or walk, not a ramp
+    min_cover, cover_cell_m : share of the walkable points in the run's cells (of
+        *cover_cell_m*) that the run must hold: a ramp is a solid surface, noise on a
+        gently sloping street makes a speckle of candidates that one radius joins
     road_clearance_m : runs closer than this to the road are curb ramps, not ramps
     cross_allowance : cross slope (fraction) that ordinary sidewalks have and that does not count
 
@@ -153,6 +157,11 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     from scipy.spatial import cKDTree
 
     road_tree = cKDTree(xyz[road, :2])
+    # walkable points per cover cell, as sorted cell keys and counts
+    cell_ij = np.floor((xyz[:, :2] - xyz[:, :2].min(axis=0)) / cover_cell_m).astype(np.int64)
+    width = int(cell_ij[:, 1].max()) + 1
+    cell_key = cell_ij[:, 0] * width + cell_ij[:, 1]
+    walk_keys, walk_counts = np.unique(cell_key[walk], return_counts=True)
     for pts in np.split(order, cuts):
         p = xyz[pts]
         # the run's axis: the principal direction of its gradients, not their mean (a ramp
@@ -164,7 +173,10 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
         u = p[:, :2] @ eigvec[:, -1]
         run = np.percentile(u, 98) - np.percentile(u, 2)
         rise = np.percentile(z_rel[pts], 98) - np.percentile(z_rel[pts], 2)
-        if run < min_run_m or rise < min_rise_m:
+        if run < min_run_m or run > max_run_m or rise < min_rise_m:
+            continue
+        keys = np.unique(cell_key[pts])
+        if len(pts) < min_cover * walk_counts[np.searchsorted(walk_keys, keys)].sum():
             continue
         d_road, _ = road_tree.query(p[:, :2], k=1, distance_upper_bound=road_clearance_m)
         if np.isfinite(d_road).any():
