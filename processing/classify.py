@@ -33,6 +33,7 @@ _SWITCHES = (
     ("ADAPT_DENSITY", "adapt_to_density", "Adapt radii to the local point density (beyond the paper)"),
     ("DETECT_RAMPS", "detect_ramps", "Find ramps between levels (class 68, beyond the paper)"),
     ("DETECT_STAIRS", "detect_stairs", "Find stairs in a height map of the ground (beyond the paper)"),
+    ("TREE_PITS", "tree_pits", "Set tree grates around trunks apart from the sidewalk, as other (beyond the paper)"),
 )
 
 
@@ -61,7 +62,9 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             "al. 2018 (planar segmentation, split, merge, coplanar and road-sidewalk refinement, a "
             "geometric decision tree and a topological check against a library of adjacency graphs), "
             "with curbs found from height profiles down to 3 cm, stairs from a height map and, far from the "
-            "vehicle, from a fitted step profile, and radii adapted to the point density.\n\n"
+            "vehicle, from a fitted step profile, ramps from the running slope relative to the street, far "
+            "and sparse pavement joined to the sidewalk by its level, tree grates set apart as other, and "
+            "radii adapted to the point density.\n\n"
             "Input: a LAS/LAZ file in a projected CRS (metres). Trajectory: the scanner's path, as a CSV "
             "(time,x,y,z; columns by name) or a point/line layer; without one the road is taken as the "
             "largest horizontal surface and the log says so.\n\n"

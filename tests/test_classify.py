@@ -220,3 +220,20 @@ def test_qgis_process_classifies_a_real_scan(tmp_path, qgis_process):
     counts = np.bincount(np.asarray(las.classification), minlength=70)
     assert counts[C.ROAD] > 0.2 * len(las.points)
     assert "no trajectory" in res.stdout + res.stderr
+
+
+def test_processing_switch_reaches_the_classifier(qgis_app, tmp_path, small_scene):
+    """An advanced switch of urbanground:classify (TREE_PITS) changes the classes: the
+    small scene's tree grates are other with it and sidewalk without it."""
+    import processing
+
+    _, paths = small_scene
+    counts = {}
+    for on in (True, False):
+        out = tmp_path / f"c_{on}.laz"
+        processing.run("urbanground:classify", {"INPUT": paths["scene"], "TRAJECTORY_CSV": paths["trajectory"],
+                                                "TREE_PITS": on, "OUTPUT": str(out)})
+        cls = np.asarray(laspy.read(str(out)).classification)
+        counts[on] = {code: int((cls == code).sum()) for code in (1, 64)}
+    assert counts[True][1] - counts[False][1] > 100
+    assert counts[False][64] - counts[True][64] == counts[True][1] - counts[False][1]
