@@ -300,17 +300,21 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
     if params.walk_levels:
         from .walkable import walkable_levels
 
+        def walkable_other(candidate, cell_m):
+            """``other`` points of *candidate* on levels (of *cell_m* cells) that are mostly sidewalk."""
+            return walkable_levels(xyz, candidate, cls == C.SIDEWALK, cell_m=cell_m,
+                                   tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
+                                   min_share=params.walk_level_min_share) & (cls == C.OTHER)
+
         st.start("walkable")
-        grow = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB)), cls == C.SIDEWALK, cell_m=params.stair_cell_m,
-                               tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
-                               min_share=params.walk_level_min_share) & (cls == C.OTHER)
+        grow = walkable_other(~np.isin(cls, (C.ROAD, C.CURB)), params.stair_cell_m)
         cls[grow] = C.SIDEWALK
         messages.append(f"walkable levels: {int(grow.sum())} points on height-map levels that are mostly sidewalk "
                         f"joined it")
     if params.detect_stairs:
         st.start("stairs")
-        wall = np.zeros(len(cls), bool)
-        if params.sparse_stairs_without_walls:
+        wall = None
+        if params.sparse_stairs and params.sparse_stairs_without_walls:
             is_hve = np.asarray(prelim) == "hve"
             wall = (labels >= 0) & is_hve[np.maximum(labels, 0)]
         cls, labels, stair_msg = _stairs_from_levels(xyz, cls, labels, params, wall)
@@ -324,10 +328,8 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
         # not near the road: at a lowered curb the road's level and the pavement's are one,
         # and unclassified points at road level (under cars, in a sparse scan) would join
         road_side = near_points(xyz[:, :2], np.isin(cls, (C.ROAD, C.CURB)), params.walk_level_coarse_road_m)
-        coarse = walkable_levels(xyz, ~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER, C.RAMP)) & ~road_side,
-                                 cls == C.SIDEWALK, cell_m=params.walk_level_coarse_cell_m,
-                                 tolerance_m=params.stair_level_tolerance_m, reach=params.walk_level_reach_cells,
-                                 min_share=params.walk_level_min_share) & (cls == C.OTHER)
+        coarse = walkable_other(~np.isin(cls, (C.ROAD, C.CURB, C.TREAD, C.RISER, C.RAMP)) & ~road_side,
+                                params.walk_level_coarse_cell_m)
         cls[coarse] = C.SIDEWALK
         messages.append(f"walkable levels, coarse cells: {int(coarse.sum())} more points joined the sidewalk")
     if params.tree_pits:  # last: the walkable levels would join the grates again
@@ -413,6 +415,7 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
         from .sparse_stairs import detect_sparse_stairs
 
         passes = [None] if wall is None or not wall.any() else [None, wall]
+        avoid = np.isin(cls, (C.ROAD, C.CURB))  # the stairs added between passes change neither
         n_sparse, fits, n_tread, n_riser = 0, [], 0, 0
         for leave_out in passes:
             # the second pass without the walls: a stair in a recess between walls has 3 x 3
@@ -424,7 +427,7 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
             sparse = detect_sparse_stairs(xyz, cand,
                                           riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
                                           min_on_profile=params.sparse_stair_min_fit,
-                                          avoid=np.isin(cls, (C.ROAD, C.CURB)))
+                                          avoid=avoid)
             _add_stairs(cls, labels, sparse)
             n_sparse += sparse.n_stairs
             n_tread += int(sparse.tread.sum())

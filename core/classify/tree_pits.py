@@ -22,6 +22,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from ..geometry import group_sorted
 from .segmentation import connected_components_within
 
 __all__ = ["find_tree_pits"]
@@ -80,13 +81,12 @@ def find_tree_pits(xyz, cls, walk_code, other_code, index, distance, min_rise_m=
     labels = np.full(len(cls), -1, dtype=np.int32)
     labels[band] = 0
     comp = connected_components_within(labels, index, distance, 0.15)
-    ids, inverse, counts = np.unique(comp[band], return_inverse=True, return_counts=True)
-    order = np.argsort(inverse, kind="stable")
-    groups = np.split(band[order], np.cumsum(counts)[:-1])
+    _, start, count, band_sorted = group_sorted(comp[band], band)
     r_in, r_out = ring_m
-    for pts in groups:
-        if len(pts) < 20:
+    for g0, n_g in zip(start, count):  # a loop over the trunk candidates
+        if n_g < 20:
             continue
+        pts = band_sorted[g0:g0 + n_g]
         p = xyz[pts]
         lo, hi = np.percentile(p[:, :2], 5, axis=0), np.percentile(p[:, :2], 95, axis=0)
         if np.any(hi - lo > max_trunk_width_m) or np.ptp(p[:, 2]) < min_trunk_height_m:
@@ -113,16 +113,12 @@ def find_tree_pits(xyz, cls, walk_code, other_code, index, distance, min_rise_m=
         n_cells = int(np.ceil(2 * r_in / cell_m))
         ij = np.floor((q[inner, :2] - (centre - r_in)) / cell_m).astype(np.int64).clip(0, n_cells - 1)
         flat = ij[:, 0] * n_cells + ij[:, 1]
-        total = np.bincount(flat, minlength=n_cells * n_cells)
+        # median rise per cell (the lower middle value; a few hundred cells per trunk)
+        uniq, c_start, c_count, rise_sorted = group_sorted(flat, rise[inner])
         med = np.full(n_cells * n_cells, np.nan)
-        uniq = np.unique(flat)
-        # median rise per cell (a few hundred cells per trunk)
-        srt = np.lexsort((rise[inner], flat))
-        starts = np.searchsorted(flat[srt], uniq)
-        ends = np.searchsorted(flat[srt], uniq, side="right")
-        med[uniq] = rise[inner][srt][(starts + ends - 1) // 2]
+        med[uniq] = rise_sorted[c_start + (c_count - 1) // 2]
         raised = ((med >= min_rise_m) & (med <= max_rise_m)).reshape(n_cells, n_cells)
-        occupied = (total > 0).reshape(n_cells, n_cells)
+        occupied = np.isfinite(med).reshape(n_cells, n_cells)
         # the cells next to the trunk (within 0.45 m of its axis, the trunk's own left out)
         gx = (np.arange(n_cells) + 0.5) * cell_m - r_in
         cr = np.hypot(gx[:, None], gx[None, :])
