@@ -393,6 +393,38 @@ def test_sparse_stairs_fit_a_far_staircase():
         assert f1 > 0.8, (code, f1)
 
 
+
+def test_sparse_stairs_narrow_flight_going_from_the_profile():
+    """A narrow flight of four steps, 1.4 m wide, as in a facade recess 9 m from the
+    vehicle: the resultant length is broad over few risers, so the going is the period
+    whose profile holds most points (the longest period bunching within 90 % of the best
+    overshot: 0.33 m for 0.30 m on the benchmark's recessed flight)."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _sparse_stair(rng, n_risers=4, riser_m=0.16, going_m=0.30, width_m=1.4, riser_pts_per_m=25)
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert found.n_stairs == 1 and found.risers_per_stair == [4]
+    fit = found.profiles[0]
+    assert abs(fit["going_m"] - 0.30) <= 0.01 and abs(fit["riser_m"] - 0.16) <= 0.01
+    f1 = 2 * np.sum(found.riser & (true == C.RISER)) / (found.riser.sum() + (true == C.RISER).sum())
+    assert f1 > 0.8
+
+
+def test_sparse_stairs_floor_line_on_a_riser_plane_is_no_riser():
+    """A scan line across the plaza one going in front of the bottom riser, on a cross
+    slope (its height spans more than the tread tolerance), lies on the plane of a riser
+    below the stair's: it is floor, not an eighth riser."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    rng = np.random.default_rng(11)
+    xyz, true = _sparse_stair(rng)
+    y = np.arange(0.0, 9.0, 0.02)
+    line = np.column_stack([np.full(len(y), -0.34), y, -0.05 + 0.012 * y])  # 1.2 % across the stair
+    found = detect_sparse_stairs(np.concatenate([xyz, line]), np.ones(len(xyz) + len(line), bool))
+    assert found.n_stairs == 1 and found.risers_per_stair == [7]
+    assert not found.riser[len(xyz):].any()
+
 def test_sparse_stairs_stand_back_from_the_road():
     """A candidate within 1 m of road or curb points is no sparse stair (a curb with the
     road's edge and the pavement can fit a step profile); 2 m away it is."""

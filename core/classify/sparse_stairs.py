@@ -12,12 +12,15 @@ step profile: in the ascent coordinate *u* and height *z* the risers stand at
    ``cell_m`` cells; cells whose slope is a stair's and whose residual is a stair's
    roughness (more than noise, less than a car or a bush) are joined into candidates;
 2. *the profile*: for each candidate the ascent direction is the mean gradient; the going
-   *d* is the period at which the face points bunch in *u* (the mean resultant length of
-   :math:`e^{2 \\pi i u / d}`, a Rayleigh test; its phase gives :math:`u_0`); the riser
-   *h* is searched near the slope times *d*, and :math:`z_0` is the mode of
-   :math:`z - h \\lceil (u - u_0) / d \\rceil` (tread points sit on it);
+   *d* is among the periods at which the face points bunch in *u* (the mean resultant
+   length of :math:`e^{2 \\pi i u / d}`, a Rayleigh test; its phase gives :math:`u_0`):
+   the one whose profile holds most points. The riser *h* is searched near the slope
+   times *d*, and :math:`z_0` is the mode of :math:`z - h \\lceil (u - u_0) / d \\rceil`
+   (tread points sit on it); a least-squares line through the risers' positions then
+   refines *d* and :math:`u_0`;
 3. *acceptance*: most of the candidate's points lie on the profile (a smooth slope, a car
-   or a bush do not) and at least ``min_risers`` risers hold points;
+   or a bush do not) and at least ``min_risers`` risers hold points inside their height
+   that are not one floor scan line on a cross slope;
 4. *labels*: points on a riser of the profile are riser, points on a level between the
    lowest and the highest riser are tread; the ground below and the landing above keep
    their class.
@@ -98,9 +101,65 @@ def _period(values, periods):
     return np.hypot(c, s), np.mod(np.arctan2(s, c), 2 * np.pi) / (2 * np.pi) * periods
 
 
+def _sloping_line(points, ascent, line_max_residual_m=0.01, min_spread_m=0.015):
+    """Whether a riser's off-level points are one floor scan line on a cross slope.
+
+    A scan line across sloping ground that lies on a riser's plane spans more height than
+    the tread tolerance, but its height is a linear function of the position across the
+    stair; a riser's face points spread over its height at any position.
+    """
+    if len(points) < 3:
+        return False
+    z = points[:, 2]
+    if np.percentile(z, 90) - np.percentile(z, 10) < min_spread_m:
+        return False
+    across = points[:, :2] @ np.array([-ascent[1], ascent[0]])
+    coef = np.polyfit(across, z, 1)
+    return float(np.std(z - np.polyval(coef, across))) < line_max_residual_m
+
+
+def _going_candidates(resultant, fits, keep=0.9):
+    """Indices of the periods worth a profile fit, longest first: local maxima of the
+    resultant length within *fits* reaching *keep* of the best, and the longest period
+    that does (harmonics d/2, d/3 bunch too)."""
+    r = np.where(fits, resultant, -np.inf)
+    top = r.max()
+    peak = np.zeros(len(r), bool)
+    peak[1:-1] = (r[1:-1] >= r[:-2]) & (r[1:-1] >= r[2:])
+    peak[0], peak[-1] = r[0] >= r[1], r[-1] >= r[-2]
+    good = np.flatnonzero(r >= keep * top)
+    out = set(np.flatnonzero(peak & (r >= keep * top)).tolist()) | {int(good[-1])}
+    return sorted(out, reverse=True)
+
+
+def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
+    """The riser height that puts most points on the step profile of going *d* and phase *u0*.
+
+    The riser *h* is searched near slope x d; the level of tread 0 is the mode of
+    z - h step (treads sit on it, riser points spread over a riser either side).
+    Returns (share, h, z0, on_tread, on_riser, k_riser, step) or None.
+    """
+    pos = (u - u0) / d
+    step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
+    k_riser = np.round(pos)
+    near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+    best = None
+    for h in np.arange(max(riser_min_m, 0.8 * slope * d), min(riser_max_m, 1.2 * slope * d) + 1e-9, 0.002):
+        est = z - h * step
+        hist, edges = np.histogram(est, bins=np.arange(est.min(), est.max() + 0.01, 0.005))
+        z0 = edges[np.argmax(hist)] + 0.0025
+        on_tread = np.abs(est - z0) <= tread_tolerance_m
+        on_riser = (near_riser & (z >= z0 + k_riser * h - tread_tolerance_m)
+                    & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
+        share = (on_tread | on_riser).mean()
+        if best is None or share > best[0]:
+            best = (share, h, z0, on_tread, on_riser, k_riser, step)
+    return best
+
+
 def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
-                         min_area_m2=1.0, min_points=60, min_on_profile=0.7, min_risers=3,
+                         min_area_m2=0.5, min_points=60, min_on_profile=0.7, min_risers=3,
                          riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
@@ -120,7 +179,9 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     riser_min_m, riser_max_m, going_min_m, going_max_m : float
         Ranges (m) searched for the riser height and the going.
     min_area_m2 : float
-        Smallest candidate (m^2 of steep cells).
+        Smallest candidate (m^2 of steep cells). Half a square metre: the recessed flight
+        of an L-shaped stair, 1.4 m wide, 9 m from the vehicle, had 0.94 m^2 of steep cells
+        on the benchmark; the profile's acceptance, not the area, keeps rough ground out.
     min_points : int
         Fewest points of a candidate.
     min_on_profile : float
@@ -207,38 +268,45 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         g = np.array([ga, gb]) / s
         u = p[members, :2] @ g
         zm = z[members]
-        # 2. the profile. the going: the period at which the risers bunch in u (face
-        # points; its harmonics d/2, d/3 bunch as well, so the longest period that does)
+        # 2. the profile: the periods at which the risers bunch in u (face points)
         fl = floor[members]
         r_u, ph_u = _period(u[~fl] if (~fl).sum() >= 10 else u, goings)
         fits = (goings >= riser_min_m / s) & (goings <= riser_max_m / s)
         if not fits.any():
             continue
-        best = np.flatnonzero(fits & (r_u >= 0.9 * r_u[fits].max()))[-1]
-        d, u0 = goings[best], ph_u[best]
-        pos = (u - u0) / d
-        step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
-        k_riser = np.round(pos)
-        near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
-        # the riser: near the plane's slope times the going; the level of tread 0 is the
-        # mode of z - h step (treads sit on it, riser points spread over a riser either side)
-        share, fit = -1.0, None
-        for h in np.arange(max(riser_min_m, 0.8 * s * d), min(riser_max_m, 1.2 * s * d) + 1e-9, 0.002):
-            est = zm - h * step
-            hist, edges = np.histogram(est, bins=np.arange(est.min(), est.max() + 0.01, 0.005))
-            z0 = edges[np.argmax(hist)] + 0.0025
-            on_tread = np.abs(est - z0) <= tread_tolerance_m
-            on_riser = (near_riser & (zm >= z0 + k_riser * h - tread_tolerance_m)
-                        & (zm <= z0 + (k_riser + 1) * h + tread_tolerance_m))
-            sh = (on_tread | on_riser).mean()
-            if sh > share:
-                share, fit = sh, (h, z0, on_tread, on_riser)
+        # the going: the profile that holds most points, over the periods that bunch
+        # nearly as well as the best (local maxima of the resultant length); the longest
+        # of those alone often overshoots, the resultant length being broad where a stair
+        # has few risers (street 1's recessed flight: 0.33 m chosen, 0.30 m true)
+        fit = None
+        for best in _going_candidates(r_u, fits):
+            d, u0 = goings[best], ph_u[best]
+            trial = _fit_profile(u, zm, d, u0, s, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m)
+            if trial is not None and (fit is None or trial[0] > fit[0] + 0.01):
+                fit = trial + (d,)
         if fit is None:
             continue
-        h, z0, on_tread, on_riser = fit
+        # the risers' own positions refine the going and the phase (least squares of u on
+        # the riser number over the face points: the resultant length's grid and its
+        # drift over many steps misplace the last risers by centimetres)
+        face = fit[4] & ~fit[3] & ~fl
+        if len(np.unique(fit[5][face])) >= 2:
+            d_ls, u0_ls = np.polyfit(fit[5][face], u[face], 1)
+            if going_min_m <= d_ls <= going_max_m:
+                trial = _fit_profile(u, zm, d_ls, u0_ls, s, riser_min_m, riser_max_m, riser_tolerance_m,
+                                     tread_tolerance_m)
+                if trial is not None and trial[0] >= fit[0]:
+                    fit = trial + (d_ls,)
+        share, h, z0, on_tread, on_riser, k_riser, step, d = fit
         # 3. acceptance: most points on the profile, risers that hold points off the levels
-        ks, kc = np.unique(k_riser[on_riser & ~on_tread], return_counts=True)
+        # (inside the riser's height: flat ground a going or more in front of the bottom
+        # riser lies off the profile's levels at the top of a riser below it; and no floor
+        # scan line on a cross slope that happens to lie on a riser's plane)
+        off_level = (on_riser & ~on_tread & (zm > z0 + k_riser * h + tread_tolerance_m)
+                     & (zm < z0 + (k_riser + 1) * h - tread_tolerance_m))
+        ks, kc = np.unique(k_riser[off_level], return_counts=True)
         ks = ks[kc >= max(3, 0.02 * len(members))]
+        ks = ks[[not _sloping_line(p[members[off_level & (k_riser == k)]], g) for k in ks]]
         if share < min_on_profile or len(ks) < min_risers:
             continue
         # 4. labels: risers between the lowest and highest riser found, treads between
