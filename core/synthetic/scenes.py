@@ -327,20 +327,14 @@ class _Street:
             "length_m": ramp_len, "width_m": depth, "cross_slope_pct": 0.0,
             "ascent_azimuth_deg": fr.azimuth_deg(),
             "footprint": self._fp(fr, 0.0, ramp_len, *vr)})
-        # stair at the far end, ascending toward -x onto the terrace. It climbs from the
-        # pavement at its foot to the terrace's level top: on a sloping street the two
-        # differ from *rise* (a flight of rise / n left its top step up to 7 cm above or
-        # below the terrace it leads to). The run is taken at the first guess of n.
+        # stair at the far end, ascending toward -x onto the terrace
+        n = max(2, int(np.ceil(rise / 0.17)))
+        riser = rise / n
         tread = float(self.rng.uniform(0.30, 0.34))
-        run = (max(2, int(np.ceil(rise / 0.17))) - 1) * tread
-        z_base = float(self.z_sidewalk(s, x0 + length + run, d0 + depth / 2))
-        n = max(2, int(np.ceil((z_top - z_base) / 0.17)))
-        riser = (z_top - z_base) / n
         run = (n - 1) * tread
         fs = self.frame(s, x0 + length + run, d0, "-x")
         vs = self.toward_facade(fs, s, depth)
         z_base = float(self.z_sidewalk(s, x0 + length + run, d0 + depth / 2))
-        riser = (z_top - z_base) / n
         risers, treads, _, _ = self.add_flight(fs, 0.0, z_base, n, riser, tread, vs, 0.0, stid)
         # the last riser meets the terrace edge; the terrace top is the landing (sidewalk)
         self.objects["stairs"].append(self._stair_record(stid, "straight", s, risers, treads, depth, fs,
