@@ -393,7 +393,6 @@ def test_sparse_stairs_fit_a_far_staircase():
         assert f1 > 0.8, (code, f1)
 
 
-
 def test_sparse_stairs_narrow_flight_going_from_the_profile():
     """A narrow flight of four steps, 1.4 m wide, as in a facade recess 9 m from the
     vehicle: the resultant length is broad over few risers, so the going is the period
@@ -424,6 +423,7 @@ def test_sparse_stairs_floor_line_on_a_riser_plane_is_no_riser():
     found = detect_sparse_stairs(np.concatenate([xyz, line]), np.ones(len(xyz) + len(line), bool))
     assert found.n_stairs == 1 and found.risers_per_stair == [7]
     assert not found.riser[len(xyz):].any()
+
 
 def test_sparse_stairs_stand_back_from_the_road():
     """A candidate within 1 m of road or curb points is no sparse stair (a curb with the

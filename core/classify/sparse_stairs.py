@@ -29,6 +29,7 @@ Complexity: O(N) for the rasters and the fits over the N candidate points, O(M P
 profile over the M points of the candidates and the P periods tried.
 """
 import dataclasses
+from typing import NamedTuple
 
 import numpy as np
 from scipy import ndimage
@@ -132,12 +133,25 @@ def _going_candidates(resultant, fits, keep=0.9):
     return sorted(out, reverse=True)
 
 
+class _Profile(NamedTuple):
+    """A step profile fitted to a candidate's points (u along the ascent, z up)."""
+
+    share: float  # of the points on a tread or a riser
+    going: float  # d (m)
+    riser: float  # h (m)
+    z0: float  # level of tread 0 (m)
+    on_tread: np.ndarray  # (M,) bool
+    on_riser: np.ndarray  # (M,) bool
+    k_riser: np.ndarray  # (M,) the nearest riser's number
+    step: np.ndarray  # (M,) the tread's number (tread k spans the going below riser k)
+
+
 def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
     """The riser height that puts most points on the step profile of going *d* and phase *u0*.
 
     The riser *h* is searched near slope x d; the level of tread 0 is the mode of
     z - h step (treads sit on it, riser points spread over a riser either side).
-    Returns (share, h, z0, on_tread, on_riser, k_riser, step) or None.
+    Returns a :class:`_Profile`, or None where the riser range holds no height.
     """
     pos = (u - u0) / d
     step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
@@ -152,8 +166,8 @@ def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m
         on_riser = (near_riser & (z >= z0 + k_riser * h - tread_tolerance_m)
                     & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
         share = (on_tread | on_riser).mean()
-        if best is None or share > best[0]:
-            best = (share, h, z0, on_tread, on_riser, k_riser, step)
+        if best is None or share > best.share:
+            best = _Profile(share, d, h, z0, on_tread, on_riser, k_riser, step)
     return best
 
 
@@ -282,22 +296,22 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         for best in _going_candidates(r_u, fits):
             d, u0 = goings[best], ph_u[best]
             trial = _fit_profile(u, zm, d, u0, s, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m)
-            if trial is not None and (fit is None or trial[0] > fit[0] + 0.01):
-                fit = trial + (d,)
+            if trial is not None and (fit is None or trial.share > fit.share + 0.01):
+                fit = trial
         if fit is None:
             continue
         # the risers' own positions refine the going and the phase (least squares of u on
         # the riser number over the face points: the resultant length's grid and its
         # drift over many steps misplace the last risers by centimetres)
-        face = fit[4] & ~fit[3] & ~fl
-        if len(np.unique(fit[5][face])) >= 2:
-            d_ls, u0_ls = np.polyfit(fit[5][face], u[face], 1)
+        face = fit.on_riser & ~fit.on_tread & ~fl
+        if len(np.unique(fit.k_riser[face])) >= 2:
+            d_ls, u0_ls = np.polyfit(fit.k_riser[face], u[face], 1)
             if going_min_m <= d_ls <= going_max_m:
                 trial = _fit_profile(u, zm, d_ls, u0_ls, s, riser_min_m, riser_max_m, riser_tolerance_m,
                                      tread_tolerance_m)
-                if trial is not None and trial[0] >= fit[0]:
-                    fit = trial + (d_ls,)
-        share, h, z0, on_tread, on_riser, k_riser, step, d = fit
+                if trial is not None and trial.share >= fit.share:
+                    fit = trial
+        share, d, h, z0, on_tread, on_riser, k_riser, step = fit
         # 3. acceptance: most points on the profile, risers that hold points off the levels
         # (inside the riser's height: flat ground a going or more in front of the bottom
         # riser lies off the profile's levels at the top of a riser below it; and no floor
