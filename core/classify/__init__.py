@@ -319,6 +319,23 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
             wall = (labels >= 0) & is_hve[np.maximum(labels, 0)]
         cls, labels, stair_msg = _stairs_from_levels(xyz, cls, labels, params, wall)
         messages.append(stair_msg)
+    if params.walk_levels and params.walk_level_treads:
+        from .walkable import treads_on_walkable_levels
+
+        flat = treads_on_walkable_levels(xyz, cls, C.TREAD, C.SIDEWALK, (C.ROAD, C.CURB),
+                                         min_share=params.walk_level_tread_share, cell_m=params.stair_cell_m,
+                                         tolerance_m=params.stair_level_tolerance_m,
+                                         reach=params.walk_level_reach_cells)
+        cls[flat] = C.SIDEWALK
+        messages.append(f"walkable levels: {int(flat.sum())} tread points on levels that are mostly sidewalk "
+                        f"joined it")
+    if params.stair_riser_tops:
+        from .stair_faces import riser_tops
+
+        top = riser_tops(xyz, cls, C.TREAD, C.RISER, column_m=params.stair_riser_top_column_m,
+                         min_drop_m=params.stair_level_tolerance_m, max_drop_m=params.stair_riser_max_m)
+        cls[top] = C.RISER
+        messages.append(f"riser tops: {int(top.sum())} tread points at the top of a riser face joined the riser")
     if params.walk_levels and params.walk_level_coarse_cell_m > 0:
         # once more on coarse cells, after the stairs (a 1 m cell holds several treads, and
         # their lowest would join the pavement): far from the vehicle a plaza is single

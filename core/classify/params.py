@@ -195,6 +195,24 @@ class ClassifierParams:
     (walls, facades): a stair in a recess between walls otherwise has 3 x 3 windows that
     hold wall points, too rough for a stair. The first pass keeps them: a riser coplanar
     with a wall is in the wall's region (the plaza stairs are found only so)."""
+    walk_level_treads: bool = True
+    """After the stairs, tread points on a height-map level that is mostly sidewalk (see
+    walk_level_tread_share) join the sidewalk: a tread lies between two risers on a level of
+    its own, and a pavement strip along a facade that the segmentation joined to a stair's
+    first tread is no tread. Benchmark replay on the classes of 8837845: 290 tread points
+    changed, none truly tread (street 2: 210 of a facade strip; slope 1: 80), tread F1
+    80.4 -> 83.2."""
+    walk_level_tread_share: float = 0.5
+    """Share of a level's floor points that must be sidewalk for its treads to join it:
+    "mostly" (0.5 and 0.8 changed the same points on the benchmark)."""
+    stair_riser_tops: bool = True
+    """Give the riser the top points of its face that the tread took (core/classify/stair_faces.py):
+    a tread point with riser points below it in its scan column, and below its tread's level.
+    Benchmark (replayed on the classes of 8837845): tread F1 80.4 -> 83.5, riser 81.8 -> 84.3."""
+    stair_riser_top_column_m: float = 0.015
+    """Horizontal radius of a scan column on a riser face (m): about 2.5 sigma of the range
+    noise, mostly horizontal on a face seen from the street. Benchmark replay: 0.010 / 0.015 /
+    0.020 m gave tread F1 83.1 / 83.0 / 82.4 and riser 84.2 / 84.3 / 84.1 (without the level test)."""
     walk_levels: bool = True
     """Join to the sidewalk the unclassified floor points of height-map levels that are
     mostly sidewalk already (core/classify/walkable.py): pavement near a facade or far from
@@ -276,6 +294,8 @@ class ClassifierParams:
             "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
+            "walk_level_tread_share": (0 < self.walk_level_tread_share <= 1, "0 < walk_level_tread_share <= 1"),
+            "stair_riser_top_column_m": (0.001 <= self.stair_riser_top_column_m <= 0.2, "0.001 <= stair_riser_top_column_m <= 0.2"),
             "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),
             "curb_face_column_m": (0 < self.curb_face_column_m <= 0.1, "0 < curb_face_column_m <= 0.1"),
             "curb_face_foot_front_m": (0 <= self.curb_face_foot_front_m <= self.curb_face_column_m,

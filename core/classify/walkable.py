@@ -17,7 +17,7 @@ import numpy as np
 from ..geometry import floor_points, grid_levels
 from .stairs import _fill_empty, _low_surface
 
-__all__ = ["walkable_levels"]
+__all__ = ["walkable_levels", "treads_on_walkable_levels"]
 
 
 def walkable_levels(xyz, candidate, walkable, cell_m=0.1, tolerance_m=0.03, reach=3, fill_cells=2, min_share=0.2,
@@ -85,3 +85,20 @@ def walkable_levels(xyz, candidate, walkable, cell_m=0.1, tolerance_m=0.03, reac
     walk_level = (n_walk >= min_points) & (n_walk >= min_share * n_on)
     out[idx[on & walk_level[np.maximum(lv, 0)] & ~walkable[idx]]] = True
     return out
+
+
+def treads_on_walkable_levels(xyz, cls, tread_code, walk_code, barrier_codes, min_share=0.5, **kwargs):
+    """Tread points on a level of the height map that is mostly *walk_code* (sidewalk).
+
+    A tread lies between two risers, on a level of its own; a "tread" on the pavement's
+    level is a strip of that pavement the segmentation joined to a step (a facade strip
+    beside a stair's first tread, benchmark street 2). *barrier_codes* (road, curb) stay out
+    of the height map; *kwargs* go to :func:`walkable_levels`.
+
+    Returns
+    -------
+    ndarray (N,) bool
+    """
+    cls = np.asarray(cls)
+    return walkable_levels(xyz, ~np.isin(cls, barrier_codes), cls == walk_code, min_share=min_share,
+                           **kwargs) & (cls == tread_code)
