@@ -288,19 +288,43 @@ def test_stairs_from_height_map_finds_a_sparse_staircase():
 
 def test_stairs_from_height_map_leave_the_side_faces():
     """The side faces of a flight stand between two levels too, but beside them, not
-    between them. Without the test half their points were risers; those of the first
-    step (the ground in front, the tread beside: at right angles) still are."""
+    between them. Without the offset test half their points were risers; those of the
+    first step (the ground in front and beside, the tread behind) then still were, until
+    the climb had to follow the riser contact's main axis (side_max_cos)."""
     from urban_ground.core.classify.stairs import detect_stairs
 
     rng = np.random.default_rng(5)
     xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), sides=True)
     found = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK)
+    unaxed = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK, side_max_cos=None)
     assert found.n_stairs == 1
     side = (true == C.OTHER)
-    assert found.riser[side].mean() < 0.35, found.riser[side].mean()
+    assert found.riser[side].mean() < 0.1, found.riser[side].mean()
+    assert unaxed.riser[side].mean() > 0.2  # the first step's side faces
+    riser = true == C.RISER
+    assert found.riser[riser].sum() >= unaxed.riser[riser].sum() - 5
     assert not (found.riser & side & (xyz[:, 2] > 0.17)).any()  # above the first step: none
     riser_f1 = 2 * np.sum(found.riser & (true == C.RISER)) / (found.riser.sum() + (true == C.RISER).sum())
-    assert riser_f1 > 0.6, riser_f1  # the first step's side faces cost precision
+    assert riser_f1 > 0.7, riser_f1
+
+
+def test_stairs_from_height_map_pavement_sloping_to_the_stair_is_no_riser():
+    """On pavement that slopes down from the stair, the pavement's own level lies lower in
+    the cells downhill and the first tread stands above: between a riser's two levels.
+    A point on its own cell's level is floor (floor_not_face)."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15))
+    pavement = (true == C.SIDEWALK) & (xyz[:, 0] < 2.0)
+    xyz[pavement, 2] += 0.02 * (xyz[pavement, 0] - 2.0)  # 2 % down from the stair
+    found = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK)
+    before = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK, floor_not_face=False)
+    assert found.n_stairs == 1
+    assert found.riser[pavement].sum() < 0.5 * before.riser[pavement].sum(), (found.riser[pavement].sum(),
+                                                                              before.riser[pavement].sum())
+    riser = true == C.RISER
+    assert found.riser[riser].sum() == before.riser[riser].sum()
 
 
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])

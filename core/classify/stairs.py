@@ -102,10 +102,16 @@ def _shifted(a, di, dj, fill):
     return out
 
 
+def _pair_axes(keys, axes, code):
+    """The main axis (2,) of the riser contact of each *code* (level pair key)."""
+    pos = np.clip(np.searchsorted(keys, code), 0, len(keys) - 1)
+    return axes[pos]
+
+
 def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.03, riser_min_m=0.08, riser_max_m=0.22,
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
-                  foot_radius_m=0.02):
+                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -134,6 +140,18 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     foot_radius_m : float
         A tread-height point with a point more than twice point_tolerance_m higher within
         this distance in plan stands at the foot of a face: riser (m; the face is vertical).
+    floor_not_face : bool
+        A point on its own cell's level (within point_tolerance_m) is never riser: on a
+        sloping pavement the same level lies lower in the cells downhill, so with a tread
+        above it every pavement point in front of a stair was between a riser's two levels
+        (benchmark: 178 of 916 riser points of this detector, 13 of them truly riser).
+    side_max_cos : float or None
+        A riser point's climb (from its lower level's cells to its upper level's) must lie
+        within arccos(side_max_cos) of the main axis of that riser contact: the side face of
+        a first step climbs across it, from the ground beside the flight to the tread.
+        0.7 (45 degrees): benchmark riser points of this detector 738 -> 518 false, 2844 ->
+        2831 true (0.5 / 0.6 / 0.8 / 0.9: 606 / 543 / 483 / 456 false, 2844 / 2839 / 2807 /
+        2768 true). None: no test.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -205,7 +223,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     significant = (cells_per_level >= 3) & (length >= 0.5 * min_width_m)
 
     # riser contacts: cells of two significant levels within three cells of each other
-    lo_l, hi_l, lo_c = [], [], []
+    lo_l, hi_l, lo_c, off_c = [], [], [], []
     flat = np.arange(grid.size).reshape(grid.shape)
     for di, dj in _CONTACTS:
         # a riser is steep: the height is gained over the face, not over a slope
@@ -219,7 +237,10 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
             lo_l.append(level[ok])
             hi_l.append(other[ok])
             lo_c.append(flat[ok])
+            off_c.append(np.broadcast_to(np.array([sgn * di, sgn * dj], float) / np.hypot(di, dj),
+                                         (int(ok.sum()), 2)))
     lo_l, hi_l, lo_c = np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(lo_c)
+    off_c = np.concatenate(off_c)
     if len(lo_l) == 0:
         return empty
     # a contact must run along at least half the narrowest stair (cells of the lower level)
@@ -274,6 +295,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     lower, upper = lower[riser_pair], upper[riser_pair]
     stair_of_pair = np.where(stair_level[lower], stair_index[lower], stair_index[upper])
     pair_set = np.unique(lower * n_levels + upper)
+    if side_max_cos is not None:
+        # the main axis of each riser contact (lower -> upper offsets, sign-free)
+        pk, inv = np.unique(lo_l * n_levels + hi_l, return_inverse=True)
+        tens = np.zeros((len(pk), 2, 2))
+        np.add.at(tens, inv, off_c[:, :, None] * off_c[:, None, :])
+        pair_keys, pair_off = pk, np.linalg.eigh(tens)[1][:, :, 1]
     risers_per_stair = np.bincount(stair_of_pair, minlength=len(stair_ids)).tolist()
 
     # per point near a stair: the levels of its cell and of the cells around it
@@ -304,6 +331,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         best_hi[above], hi_level[above] = zn[above], lv[above]
     code = np.where((lo_level >= 0) & (hi_level >= 0), lo_level * n_levels + hi_level, -1)
     riser_pt = ~tread_pt & (code >= 0) & np.isin(code, pair_set)
+    if floor_not_face:
+        # a point on its own cell's level is floor, not face: on a sloping pavement the
+        # same level lies lower in the cells downhill, and with a tread above it in front
+        # of a stair every pavement point looked between two levels of a riser
+        own = level[ij[:, 0], ij[:, 1]]
+        riser_pt &= ~((own >= 0) & (np.abs(z - grid[ij[:, 0], ij[:, 1]]) <= tol_pt))
     if riser_pt.any():
         # a riser's face stands between its levels: the lower one in front, the upper one
         # behind (the mean offsets of their cells from the point point apart). The side
@@ -320,6 +353,14 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
                 cnt[m, k] += 1
         mean = off / np.maximum(cnt, 1)[:, :, None]
         riser_pt[r] = np.einsum("ij,ij->i", mean[:, 0], mean[:, 1]) <= 0
+        if side_max_cos is not None:
+            # the side face of a first step climbs from the ground beside the flight to
+            # its tread, across the direction of that riser contact's main run
+            axis = _pair_axes(pair_keys, pair_off, code[r])
+            step_dir = mean[:, 1] - mean[:, 0]
+            norm = np.linalg.norm(step_dir, axis=1)
+            cosang = np.abs(np.einsum("ij,ij->i", step_dir, axis)) / np.maximum(norm, 1e-9)
+            riser_pt[r] &= (norm == 0) | (cosang >= side_max_cos)
     # the top riser of a flight whose upper level the scanner did not see: points up to a
     # riser above a stair level with nothing above them in their cell (a wall behind a
     # porch goes on up and is not a riser)
