@@ -417,6 +417,26 @@ def test_sparse_stairs_fit_a_far_staircase():
         assert f1 > 0.8, (code, f1)
 
 
+def test_sparse_stairs_direction_from_the_risers():
+    """The cells' mean gradient points half a degree off the ascent of this 9 m wide
+    flight, which puts the ends of its risers outside the riser tolerance; the risers'
+    own positions (u = u0 + k d + tilt v) turn it back. Points outside the candidate's
+    cells but inside the flight's footprint are labelled by the profile too."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    for seed in (11, 3):
+        xyz, true = _sparse_stair(np.random.default_rng(seed))
+        riser = true == C.RISER
+        found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+        before = detect_sparse_stairs(xyz, np.ones(len(xyz), bool), refine_direction=False,
+                                      extend_to_footprint=False)
+        assert found.n_stairs == 1 and found.risers_per_stair == [7]
+        assert abs(found.profiles[0]["ascent_xy"][1]) < 0.005, found.profiles[0]["ascent_xy"]
+        assert found.riser[riser].mean() > 0.98, (seed, found.riser[riser].mean())
+        assert (found.riser & riser).sum() / found.riser.sum() > 0.9
+        assert before.riser[riser].mean() < 0.95  # 0.89 found, or no stair at all
+
+
 def test_sparse_stairs_narrow_flight_going_from_the_profile():
     """A narrow flight of four steps, 1.4 m wide, as in a facade recess 9 m from the
     vehicle: the resultant length is broad over few risers, so the going is the period

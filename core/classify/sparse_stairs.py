@@ -144,6 +144,19 @@ class _Profile(NamedTuple):
     on_riser: np.ndarray  # (M,) bool
     k_riser: np.ndarray  # (M,) the nearest riser's number
     step: np.ndarray  # (M,) the tread's number (tread k spans the going below riser k)
+    phase: float  # u0 (m): u of riser 0
+
+
+def _on_profile(u, z, d, u0, h, z0, riser_tolerance_m, tread_tolerance_m):
+    """Membership of points (u, z) in the step profile (going *d*, phase *u0*, riser *h*,
+    tread 0 at *z0*): on_tread, on_riser, k_riser (nearest riser), step (tread number)."""
+    pos = (u - u0) / d
+    step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
+    k_riser = np.round(pos)
+    near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+    on_tread = np.abs(z - h * step - z0) <= tread_tolerance_m
+    on_riser = near_riser & (z >= z0 + k_riser * h - tread_tolerance_m) & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m)
+    return on_tread, on_riser, k_riser, step
 
 
 def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
@@ -167,14 +180,15 @@ def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m
                     & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
         share = (on_tread | on_riser).mean()
         if best is None or share > best.share:
-            best = _Profile(share, d, h, z0, on_tread, on_riser, k_riser, step)
+            best = _Profile(share, d, h, z0, on_tread, on_riser, k_riser, step, u0)
     return best
 
 
 def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
                          min_area_m2=0.5, min_points=60, min_on_profile=0.7, min_risers=3,
-                         riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0):
+                         riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0,
+                         extend_to_footprint=True, refine_direction=True):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
     Parameters
@@ -211,6 +225,17 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         Points (road and curbs) no candidate may come within *avoid_distance_m* of: a stair
         seen this sparsely stands back from the road, while a curb with the road's edge and
         the pavement behind it can fit a step profile of three risers in a sparse scan.
+    extend_to_footprint : bool
+        Label by the accepted profile also the candidate points outside the candidate's
+        cells but within the flight's footprint (between its lowest and highest riser,
+        across the width its labelled points span): the ends of a wide flight and a top
+        riser whose windows hold a landing or a side wall. Benchmark first pass: riser
+        points 2630 -> 2759 true, 138 -> 142 false.
+    refine_direction : bool
+        Turn the ascent by the risers' tilt (least squares u = u0 + k d + tilt v over the
+        face points) when the flight is over 1 m wide: the cells' mean gradient is off by
+        a degree or so. Benchmark first pass, with the footprint: riser points 2759 ->
+        2951 true, 142 -> 155 false; street 3's 3-step flight is found.
 
     Returns
     -------
@@ -311,7 +336,29 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                                      tread_tolerance_m)
                 if trial is not None and trial.share >= fit.share:
                     fit = trial
-        share, d, h, z0, on_tread, on_riser, k_riser, step = fit
+            if refine_direction:
+                # ...and the risers' direction: the cells' mean gradient is off by a degree or
+                # so, which puts the ends of a wide flight's risers (8.7 m, plaza 2) outside
+                # riser_tolerance_m. Least squares u = u0 + k d + tilt v over the face points;
+                # the ascent turns by the tilt.
+                across = np.array([-g[1], g[0]])
+                face = fit.on_riser & ~fit.on_tread & ~fl
+                v = p[members, :2] @ across
+                if len(np.unique(fit.k_riser[face])) >= 2 and np.ptp(v[face]) > 1.0:
+                    design = np.column_stack([fit.k_riser[face], np.ones(int(face.sum())), v[face] - v[face].mean()])
+                    tilt = np.linalg.lstsq(design, u[face], rcond=None)[0][2]
+                    if 0.002 < abs(tilt) < 0.1:
+                        g2 = g - tilt * across
+                        g2 /= np.linalg.norm(g2)
+                        u2 = p[members, :2] @ g2
+                        face2 = face
+                        d2, u02 = np.polyfit(fit.k_riser[face2], u2[face2], 1)
+                        if going_min_m <= d2 <= going_max_m:
+                            trial = _fit_profile(u2, zm, d2, u02, s, riser_min_m, riser_max_m, riser_tolerance_m,
+                                                 tread_tolerance_m)
+                            if trial is not None and trial.share >= fit.share:
+                                fit, g, u = trial, g2, u2
+        share, d, h, z0, on_tread, on_riser, k_riser, step, u0 = fit
         # 3. acceptance: most points on the profile, risers that hold points off the levels
         # (inside the riser's height: flat ground a going or more in front of the bottom
         # riser lies off the profile's levels at the top of a riser below it; and no floor
@@ -332,6 +379,25 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         riser_pt[members[r_sel]] = True
         tread_pt[members[t_sel]] = True
         stair_pt[members[r_sel | t_sel]] = sid
+        if extend_to_footprint:
+            # the profile holds over the whole flight, also where its cells were not steep
+            # and rough enough to be part of the candidate (the ends of a wide stair, the
+            # top riser, where a landing or a side wall fills the 3 x 3 windows): the other
+            # candidate points within the flight's footprint that lie on the profile
+            across = np.array([-g[1], g[0]])
+            on = members[r_sel | t_sel]
+            v_on = p[on, :2] @ across
+            u_all, v_all = p[:, :2] @ g, p[:, :2] @ across
+            box = ((u_all >= u0 + k_lo * d - riser_tolerance_m) & (u_all <= u0 + k_hi * d + riser_tolerance_m)
+                   & (v_all >= v_on.min()) & (v_all <= v_on.max()) & (stair_pt < 0))
+            box = np.flatnonzero(box)
+            e_tread, e_riser, e_k, e_step = _on_profile(u_all[box], z[box], d, u0, h, z0, riser_tolerance_m,
+                                                        tread_tolerance_m)
+            e_r = e_riser & (e_k >= k_lo) & (e_k <= k_hi)
+            e_t = e_tread & (e_step > k_lo) & (e_step <= k_hi) & ~e_r
+            riser_pt[box[e_r]] = True
+            tread_pt[box[e_t]] = True
+            stair_pt[box[e_r | e_t]] = sid
         per_stair.append(int(k_hi - k_lo + 1))
         profiles.append({"riser_m": float(h), "going_m": float(d), "ascent_xy": g.tolist(), "share": float(share)})
 
