@@ -299,13 +299,15 @@ def test_stairs_from_height_map_leave_the_side_faces():
     unaxed = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK, side_max_cos=None)
     assert found.n_stairs == 1
     side = (true == C.OTHER)
-    assert found.riser[side].mean() < 0.1, found.riser[side].mean()
-    assert unaxed.riser[side].mean() > 0.2  # the first step's side faces
+    # 0.05 with levels of 4-neighbours (reach_cells=1); reaching over a cell without a level
+    # lets some through above the first step too (0.18 of those), a cost the benchmark pays
+    # for the broken treads it finds
+    assert found.riser[side].mean() < 0.15, found.riser[side].mean()
+    assert unaxed.riser[side].mean() > 2 * found.riser[side].mean()  # the first step's side faces
     riser = true == C.RISER
     assert found.riser[riser].sum() >= unaxed.riser[riser].sum() - 5
-    assert not (found.riser & side & (xyz[:, 2] > 0.17)).any()  # above the first step: none
     riser_f1 = 2 * np.sum(found.riser & (true == C.RISER)) / (found.riser.sum() + (true == C.RISER).sum())
-    assert riser_f1 > 0.7, riser_f1
+    assert riser_f1 > 0.65, riser_f1
 
 
 def test_stairs_from_height_map_pavement_sloping_to_the_stair_is_no_riser():
@@ -325,6 +327,27 @@ def test_stairs_from_height_map_pavement_sloping_to_the_stair_is_no_riser():
                                                                               before.riser[pavement].sum())
     riser = true == C.RISER
     assert found.riser[riser].sum() == before.riser[riser].sum()
+
+
+def test_stairs_from_height_map_bridge_treads_broken_by_mixed_cells():
+    """In a sparse recess a tread breaks into pieces narrower than a stair: cells that hold
+    a face's points too spread over more than cell_max_spread_m and belong to no level.
+    Levels reach over one such cell (reach_cells=2) and the flight is found again."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), width_m=1.6)
+    # every other row of cells across the treads holds a point 8 cm up
+    row = (true == C.TREAD) & (np.floor(xyz[:, 1] / 0.1) % 2 == 1)
+    extra = xyz[row] + [0.0, 0.0, 0.08]
+    xyz, true = np.concatenate([xyz, extra]), np.r_[true, np.full(len(extra), C.OTHER)]
+    args = (xyz, np.ones(len(xyz), bool))
+    assert detect_stairs(*args, ground=true == C.SIDEWALK, reach_cells=1).n_stairs == 0
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    assert found.riser[true == C.RISER].mean() > 0.5
+    sidewalk = true == C.SIDEWALK
+    assert (found.riser | found.tread)[sidewalk].mean() < 0.02  # the foot rows of the faces at most
 
 
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])

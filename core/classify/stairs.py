@@ -111,7 +111,7 @@ def _pair_axes(keys, axes, code):
 def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.03, riser_min_m=0.08, riser_max_m=0.22,
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
-                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7):
+                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7, reach_cells=2):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -152,6 +152,14 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         0.7 (45 degrees): benchmark riser points of this detector 738 -> 518 false, 2844 ->
         2831 true (0.5 / 0.6 / 0.8 / 0.9: 606 / 543 / 483 / 456 false, 2844 / 2839 / 2807 /
         2768 true). None: no test.
+    reach_cells : int
+        Cells this many apart are neighbours in the levels (:func:`..geometry.grid_levels`):
+        2 bridges one cell without a level (a cell holding a face's points too, spread over
+        more than cell_max_spread_m), which in a sparse recess broke the treads into pieces
+        narrower than a stair (benchmark street 2's L-shaped stair). Slopes are followed up
+        to level_tolerance_m / 2 per cell (15 %). Benchmark, this detector's points: riser
+        2831 -> 3133 true, 518 -> 588 false; tread 2911 -> 3073 true, 464 -> 490 false (3:
+        2863 / 562, 2734 / 458).
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -194,7 +202,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     grid, occupied = _low_surface(ij, p[:, 2], shape, percentile, cell_max_spread_m)
     _fill_empty(grid, occupied, fill_cells)
 
-    level, n_levels = grid_levels(grid, level_tolerance_m)
+    level, n_levels = grid_levels(grid, level_tolerance_m, reach=reach_cells)
     if n_levels < 2:
         return empty
     # size of each level: area, length and depth (its narrow dimension)
