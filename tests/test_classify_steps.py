@@ -342,12 +342,32 @@ def test_stairs_from_height_map_bridge_treads_broken_by_mixed_cells():
     extra = xyz[row] + [0.0, 0.0, 0.08]
     xyz, true = np.concatenate([xyz, extra]), np.r_[true, np.full(len(extra), C.OTHER)]
     args = (xyz, np.ones(len(xyz), bool))
-    assert detect_stairs(*args, ground=true == C.SIDEWALK, reach_cells=1).n_stairs == 0
-    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    # (without the joining of small levels, which would mend it too)
+    assert detect_stairs(*args, ground=true == C.SIDEWALK, reach_cells=1, fragment_reach_cells=0).n_stairs == 0
+    found = detect_stairs(*args, ground=true == C.SIDEWALK, fragment_reach_cells=0)
     assert found.n_stairs == 1
     assert found.riser[true == C.RISER].mean() > 0.5
     sidewalk = true == C.SIDEWALK
     assert (found.riser | found.tread)[sidewalk].mean() < 0.02  # the foot rows of the faces at most
+
+
+def test_stairs_from_height_map_join_the_pieces_of_a_tread():
+    """Two cells without a level every 0.4 m cut each tread into pieces 0.2 m long, too
+    short for a stair, too far apart for the levels' reach: small levels of one height
+    within fragment_reach_cells of each other are one tread."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), width_m=1.6)
+    row = (true == C.TREAD) & np.isin(np.floor(xyz[:, 1] / 0.1) % 4, (2, 3))
+    extra = xyz[row] + [0.0, 0.0, 0.08]
+    xyz, true = np.concatenate([xyz, extra]), np.r_[true, np.full(len(extra), C.OTHER)]
+    args = (xyz, np.ones(len(xyz), bool))
+    assert detect_stairs(*args, ground=true == C.SIDEWALK, fragment_reach_cells=0).n_stairs == 0
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    assert found.riser[true == C.RISER].mean() > 0.5
+    assert (found.riser | found.tread)[true == C.SIDEWALK].mean() < 0.02
 
 
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])

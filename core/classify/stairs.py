@@ -102,6 +102,38 @@ def _shifted(a, di, dj, fill):
     return out
 
 
+def _join_fragments(level, n_levels, grid, reach, max_cells, max_dz):
+    """Join small levels (at most *max_cells* cells) of one height (medians within *max_dz*)
+    whose cells come within *reach* cells: the pieces of one tread that cells without a
+    level (faces, spread) split. Returns (level, n_levels), relabelled 0..n-1."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    ok = level >= 0
+    cells = np.bincount(level[ok], minlength=n_levels)
+    uniq, start, cnt, zs = group_sorted(level[ok], grid[ok])
+    z_med = np.full(n_levels, np.nan)
+    z_med[uniq] = zs[start + (cnt - 1) // 2]
+    small = cells <= max_cells
+    a_all, b_all = [], []
+    for di in range(0, reach + 1):
+        for dj in range(-reach, reach + 1):
+            if (di == 0 and dj <= 0) or di * di + dj * dj > reach * reach:
+                continue
+            other = _shifted(level, di, dj, -1)
+            m = ok & (other >= 0) & (other != level)
+            a, b = level[m], other[m]
+            keep = small[a] & small[b] & (np.abs(z_med[a] - z_med[b]) <= max_dz)
+            a_all.append(a[keep])
+            b_all.append(b[keep])
+    a_all, b_all = np.concatenate(a_all), np.concatenate(b_all)
+    if not len(a_all):
+        return level, n_levels
+    g = coo_matrix((np.ones(len(a_all)), (a_all, b_all)), shape=(n_levels, n_levels))
+    n_new, comp = connected_components(g, directed=False)
+    return np.where(ok, comp[np.maximum(level, 0)], -1), n_new
+
+
 def _pair_axes(keys, axes, code):
     """The main axis (2,) of the riser contact of each *code* (level pair key)."""
     pos = np.clip(np.searchsorted(keys, code), 0, len(keys) - 1)
@@ -111,7 +143,8 @@ def _pair_axes(keys, axes, code):
 def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.03, riser_min_m=0.08, riser_max_m=0.22,
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
-                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7, reach_cells=2):
+                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7, reach_cells=2,
+                  fragment_reach_cells=5, fragment_max_cells=40):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -160,6 +193,14 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         to level_tolerance_m / 2 per cell (15 %). Benchmark, this detector's points: riser
         2831 -> 3133 true, 518 -> 588 false; tread 2911 -> 3073 true, 464 -> 490 false (3:
         2863 / 562, 2734 / 458).
+    fragment_reach_cells, fragment_max_cells : int
+        Small levels (at most fragment_max_cells cells) of one height (medians within half
+        level_tolerance_m) whose cells come within fragment_reach_cells cells are one level:
+        the pieces of a tread that faces and spread cells cut apart further than
+        reach_cells bridges (street 3's L-shaped stair along its facade, behind a side
+        wall: pieces 0.3-0.4 m long, the flight 1.4 m wide). 0: no joining. Benchmark, this
+        detector's points: riser 3133 -> 3310 true, 588 -> 632 false; tread 3073 -> 3255
+        true, 490 -> 517 false (3 cells: 3163 / 589, 3087 / 495).
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -203,6 +244,9 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     _fill_empty(grid, occupied, fill_cells)
 
     level, n_levels = grid_levels(grid, level_tolerance_m, reach=reach_cells)
+    if fragment_reach_cells and n_levels >= 2:
+        level, n_levels = _join_fragments(level, n_levels, grid, fragment_reach_cells, fragment_max_cells,
+                                          0.5 * level_tolerance_m)
     if n_levels < 2:
         return empty
     # size of each level: area, length and depth (its narrow dimension)
