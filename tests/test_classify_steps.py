@@ -370,6 +370,30 @@ def test_stairs_from_height_map_join_the_pieces_of_a_tread():
     assert (found.riser | found.tread)[true == C.SIDEWALK].mean() < 0.02
 
 
+def test_stairs_from_height_map_the_foot_of_a_wall_is_no_riser():
+    """A porch with a facade behind it: the porch's points at the facade's foot have face
+    points straight above them, as a riser's foot row has, but the face goes up higher
+    than any riser (wall_foot)."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15))
+    keep = xyz[:, 0] < 3.6
+    xyz, true = xyz[keep], true[keep]
+    true[(true == C.SIDEWALK) & (xyz[:, 0] > 2.5)] = C.TREAD  # the top is now a porch
+    yy, zz = np.meshgrid(np.arange(-1.5, 3.0, 0.03), np.arange(0.46, 2.5, 0.03))
+    facade = np.column_stack([np.full(yy.size, 3.605) + rng.normal(0, 0.003, yy.size), yy.ravel(), zz.ravel()])
+    xyz, true = np.concatenate([xyz, facade]), np.r_[true, np.full(len(facade), C.OTHER)]
+    foot_row = (true == C.TREAD) & (xyz[:, 0] > 3.58)
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_foot=False)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1 and found.risers_per_stair == [3]
+    assert foot_row.sum() > 20 and before.riser[foot_row].all()
+    assert not found.riser[foot_row].any()
+    assert (found.riser & (true == C.RISER)).sum() == (before.riser & (true == C.RISER)).sum()
+
+
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])
 def test_stairs_from_height_map_ignores_sloping_ground(slope):
     from urban_ground.core.classify.stairs import detect_stairs

@@ -144,7 +144,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
                   foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7, reach_cells=2,
-                  fragment_reach_cells=5, fragment_max_cells=40):
+                  fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -201,6 +201,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         wall: pieces 0.3-0.4 m long, the flight 1.4 m wide). 0: no joining. Benchmark, this
         detector's points: riser 3133 -> 3310 true, 588 -> 632 false; tread 3073 -> 3255
         true, 490 -> 517 false (3 cells: 3163 / 589, 3087 / 495).
+    wall_foot : bool
+        The foot rule (foot_radius_m) holds below a face no higher than a riser
+        (riser_max_m + 2 point_tolerance_m); a tread-height point with a higher face above
+        it is the foot row of a wall (a facade behind a porch or landing) and is neither
+        tread nor riser. Benchmark, this detector's riser points: 632 -> 390 false, 3310 ->
+        3299 true; its tread points unchanged.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -431,7 +437,15 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
 
         dist, nbrs = cKDTree(p[:, :2]).query(p[cand, :2], k=8, distance_upper_bound=foot_radius_m)
         z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
-        foot = cand[z_nb.max(axis=1) > z[cand] + 2 * tol_pt]
+        top = z_nb.max(axis=1)
+        foot = (top > z[cand] + 2 * tol_pt)
+        if wall_foot:
+            # ...of a riser, no higher than one; the foot row of a wall (on a porch, a
+            # landing) has the wall above it: it is the wall's, neither tread nor riser
+            above_riser = top > z[cand] + riser_max_m + 2 * tol_pt
+            tread_pt[cand[foot & above_riser]] = False
+            foot &= ~above_riser
+        foot = cand[foot]
         tread_pt[foot] = False
         riser_pt[foot] = True
     sl = np.where(stair_level[np.maximum(lo_level, 0)] & (lo_level >= 0), lo_level, hi_level)
