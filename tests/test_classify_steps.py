@@ -504,6 +504,23 @@ def test_sparse_stairs_direction_from_the_risers():
         assert before.riser[riser].mean() < 0.95  # 0.89 found, or no stair at all
 
 
+def test_sparse_stairs_porch_is_tread_terrace_is_not():
+    """The level above the top riser is a porch (tread) when it ends 1.3 m behind it, at a
+    door; when it goes on for 4 m it is a terrace, public ground."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    xyz, true = _sparse_stair(np.random.default_rng(11), n_risers=5, width_m=3.0)
+    top = (true == C.SIDEWALK) & (xyz[:, 2] > 0.5)
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert found.n_stairs == 1 and not found.tread[top].any()
+    keep = ~(top & (xyz[:, 0] > 4 * 0.34 + 1.3))
+    xyz, true = xyz[keep], true[keep]
+    porch = (true == C.SIDEWALK) & (xyz[:, 2] > 0.5) & (xyz[:, 1] > 0.1) & (xyz[:, 1] < 2.9)
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert found.n_stairs == 1 and found.tread[porch].mean() > 0.8, found.tread[porch].mean()
+    assert not detect_sparse_stairs(xyz, np.ones(len(xyz), bool), porch_max_depth_m=None).tread[porch].any()
+
+
 def test_sparse_stairs_narrow_flight_going_from_the_profile():
     """A narrow flight of four steps, 1.4 m wide, as in a facade recess 9 m from the
     vehicle: the resultant length is broad over few risers, so the going is the period

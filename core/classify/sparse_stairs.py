@@ -188,7 +188,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
                          min_area_m2=0.5, min_points=60, min_on_profile=0.7, min_risers=3,
                          riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0,
-                         extend_to_footprint=True, refine_direction=True):
+                         extend_to_footprint=True, refine_direction=True, porch_max_depth_m=2.0):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
     Parameters
@@ -231,6 +231,12 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         across the width its labelled points span): the ends of a wide flight and a top
         riser whose windows hold a landing or a side wall. Benchmark first pass: riser
         points 2630 -> 2759 true, 138 -> 142 false.
+    porch_max_depth_m : float or None
+        The level above the top riser, across the flight's width, is a porch (tread,
+        METHOD.md section 2) when none of its points lies farther than this behind the top
+        riser: an entrance stair's landing ends at a door; a level that goes on (a terrace,
+        a plaza's upper part) stays public ground. The deepest landing (stair_landing_max_m).
+        Benchmark first pass: tread points 446 -> 575 true, 10 -> 12 false. None: no porch.
     refine_direction : bool
         Turn the ascent by the risers' tilt (least squares u = u0 + k d + tilt v over the
         face points) when the flight is over 1 m wide: the cells' mean gradient is off by
@@ -379,6 +385,23 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         riser_pt[members[r_sel]] = True
         tread_pt[members[t_sel]] = True
         stair_pt[members[r_sel | t_sel]] = sid
+        if porch_max_depth_m:
+            # the level above the top riser is a porch (tread, METHOD.md section 2) when it
+            # ends within porch_max_depth_m, at a door or a wall; a level that goes on is
+            # public ground (a terrace, a plaza's upper part) and stays as it is
+            across = np.array([-g[1], g[0]])
+            on = members[r_sel | t_sel]
+            v_on = p[on, :2] @ across
+            u_all, v_all = p[:, :2] @ g, p[:, :2] @ across
+            u_top = u0 + k_hi * d
+            z_top = z0 + (k_hi + 1) * h
+            lane = ((v_all >= v_on.min()) & (v_all <= v_on.max()) & (u_all > u_top + riser_tolerance_m)
+                    & (np.abs(z - z_top) <= tread_tolerance_m) & (stair_pt < 0))
+            depth = u_all[lane] - u_top
+            if lane.any() and depth.max() <= porch_max_depth_m:
+                porch = np.flatnonzero(lane)
+                tread_pt[porch] = True
+                stair_pt[porch] = sid
         if extend_to_footprint:
             # the profile holds over the whole flight, also where its cells were not steep
             # and rough enough to be part of the candidate (the ends of a wide stair, the
