@@ -155,7 +155,8 @@ def _on_profile(u, z, d, u0, h, z0, riser_tolerance_m, tread_tolerance_m):
     k_riser = np.round(pos)
     near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
     on_tread = np.abs(z - h * step - z0) <= tread_tolerance_m
-    on_riser = near_riser & (z >= z0 + k_riser * h - tread_tolerance_m) & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m)
+    on_riser = (near_riser & (z >= z0 + k_riser * h - tread_tolerance_m)
+                & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
     return on_tread, on_riser, k_riser, step
 
 
@@ -166,18 +167,13 @@ def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m
     z - h step (treads sit on it, riser points spread over a riser either side).
     Returns a :class:`_Profile`, or None where the riser range holds no height.
     """
-    pos = (u - u0) / d
-    step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
-    k_riser = np.round(pos)
-    near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+    step = np.ceil((u - u0) / d - 1e-9)  # tread k spans the going below riser k
     best = None
     for h in np.arange(max(riser_min_m, 0.8 * slope * d), min(riser_max_m, 1.2 * slope * d) + 1e-9, 0.002):
         est = z - h * step
         hist, edges = np.histogram(est, bins=np.arange(est.min(), est.max() + 0.01, 0.005))
         z0 = edges[np.argmax(hist)] + 0.0025
-        on_tread = np.abs(est - z0) <= tread_tolerance_m
-        on_riser = (near_riser & (z >= z0 + k_riser * h - tread_tolerance_m)
-                    & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
+        on_tread, on_riser, k_riser, step = _on_profile(u, z, d, u0, h, z0, riser_tolerance_m, tread_tolerance_m)
         share = (on_tread | on_riser).mean()
         if best is None or share > best.share:
             best = _Profile(share, d, h, z0, on_tread, on_riser, k_riser, step, u0)
@@ -357,8 +353,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                         g2 = g - tilt * across
                         g2 /= np.linalg.norm(g2)
                         u2 = p[members, :2] @ g2
-                        face2 = face
-                        d2, u02 = np.polyfit(fit.k_riser[face2], u2[face2], 1)
+                        d2, u02 = np.polyfit(fit.k_riser[face], u2[face], 1)
                         if going_min_m <= d2 <= going_max_m:
                             trial = _fit_profile(u2, zm, d2, u02, s, riser_min_m, riser_max_m, riser_tolerance_m,
                                                  tread_tolerance_m)
@@ -385,18 +380,20 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         riser_pt[members[r_sel]] = True
         tread_pt[members[t_sel]] = True
         stair_pt[members[r_sel | t_sel]] = sid
+        # the flight's frame for all candidate points: u up the ascent, v across, and the
+        # width its labelled points span
+        across = np.array([-g[1], g[0]])
+        u_all, v_all = p[:, :2] @ g, p[:, :2] @ across
+        v_on = v_all[members[r_sel | t_sel]]
+        in_width = (v_all >= v_on.min()) & (v_all <= v_on.max())
         if porch_max_depth_m:
             # the level above the top riser is a porch (tread, METHOD.md section 2) when it
             # ends within porch_max_depth_m, at a door or a wall; a level that goes on is
             # public ground (a terrace, a plaza's upper part) and stays as it is
-            across = np.array([-g[1], g[0]])
-            on = members[r_sel | t_sel]
-            v_on = p[on, :2] @ across
-            u_all, v_all = p[:, :2] @ g, p[:, :2] @ across
             u_top = u0 + k_hi * d
             z_top = z0 + (k_hi + 1) * h
-            lane = ((v_all >= v_on.min()) & (v_all <= v_on.max()) & (u_all > u_top + riser_tolerance_m)
-                    & (np.abs(z - z_top) <= tread_tolerance_m) & (stair_pt < 0))
+            lane = (in_width & (u_all > u_top + riser_tolerance_m) & (np.abs(z - z_top) <= tread_tolerance_m)
+                    & (stair_pt < 0))
             depth = u_all[lane] - u_top
             if lane.any() and depth.max() <= porch_max_depth_m:
                 porch = np.flatnonzero(lane)
@@ -407,13 +404,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
             # and rough enough to be part of the candidate (the ends of a wide stair, the
             # top riser, where a landing or a side wall fills the 3 x 3 windows): the other
             # candidate points within the flight's footprint that lie on the profile
-            across = np.array([-g[1], g[0]])
-            on = members[r_sel | t_sel]
-            v_on = p[on, :2] @ across
-            u_all, v_all = p[:, :2] @ g, p[:, :2] @ across
-            box = ((u_all >= u0 + k_lo * d - riser_tolerance_m) & (u_all <= u0 + k_hi * d + riser_tolerance_m)
-                   & (v_all >= v_on.min()) & (v_all <= v_on.max()) & (stair_pt < 0))
-            box = np.flatnonzero(box)
+            box = np.flatnonzero(in_width & (u_all >= u0 + k_lo * d - riser_tolerance_m)
+                                 & (u_all <= u0 + k_hi * d + riser_tolerance_m) & (stair_pt < 0))
             e_tread, e_riser, e_k, e_step = _on_profile(u_all[box], z[box], d, u0, h, z0, riser_tolerance_m,
                                                         tread_tolerance_m)
             e_r = e_riser & (e_k >= k_lo) & (e_k <= k_hi)
