@@ -8,7 +8,9 @@ looks at the ground as a 2.5-D surface instead:
 1. a raster of the lowest surface (a low percentile of z per cell) of every point that is
    not road or curb; small holes are filled from the nearest cell;
 2. *levels*: connected cells whose neighbours differ by at most the level tolerance (a
-   flood fill that follows slopes and cambers but stops at a step);
+   flood fill that follows slopes and cambers but stops at a step), reaching over a cell
+   without a level; small levels of one height a few cells apart are one (the pieces of a
+   tread that face cells cut apart in a sparse recess);
 3. *riser contacts*: pairs of levels that meet with a height difference in the riser
    range, gained steeply (a slope cut into contour strips is no stair; METHOD.md section 2:
    a riser is the vertical face between two treads);
@@ -17,9 +19,11 @@ looks at the ground as a 2.5-D surface instead:
    with nothing above it (labelled tread, METHOD.md section 2); a stair is two or more
    risers (at least one tread between) that climbs from or to walkable ground;
 5. points on a stair level are tread; points between the two levels of a riser contact,
-   within two cells of them, are riser, and so are the foot row of a face (points with
-   face points straight above them) and the face of a top riser whose upper level the
-   scanner did not see (nothing stands above it).
+   within two cells of them, are riser (not a point on its own cell's level, nor one that
+   climbs across the contact's main axis: a side face), and so are the foot row of a face
+   no higher than a riser (points with face points straight above them; below a wall they
+   are neither) and the face of a top riser whose upper level the scanner did not see
+   (nothing stands above it).
 
 Complexity: O(N log N) for the raster (one sort), O(C) for the levels over the C cells.
 """
@@ -177,7 +181,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         A point on its own cell's level (within point_tolerance_m) is never riser: on a
         sloping pavement the same level lies lower in the cells downhill, so with a tread
         above it every pavement point in front of a stair was between a riser's two levels
-        (benchmark: 178 of 916 riser points of this detector, 13 of them truly riser).
+        (benchmark, this detector's riser points: 916 -> 738 false, 2857 -> 2844 true).
     side_max_cos : float or None
         A riser point's climb (from its lower level's cells to its upper level's) must lie
         within arccos(side_max_cos) of the main axis of that riser contact: the side face of
