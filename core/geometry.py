@@ -1,7 +1,7 @@
 """Small geometric helpers shared by the generator, the classifier and the feature layers."""
 import numpy as np
 
-__all__ = ["resample_polyline", "group_sorted", "group_median", "grid_levels", "near_points"]
+__all__ = ["resample_polyline", "group_sorted", "group_median", "reach_offsets", "grid_levels", "near_points"]
 
 
 def resample_polyline(path, step_m):
@@ -61,6 +61,13 @@ def group_median(keys, values, upper=True):
     return uniq, 0.5 * (v[start + (count - 1) // 2] + hi)
 
 
+def reach_offsets(reach):
+    """Half of the raster offsets (di, dj) up to *reach* cells (Euclidean), one of each
+    pair +-(di, dj): every pair of cells that near is met once, as (i, j) and (i + di, j + dj)."""
+    return [(di, dj) for di in range(0, reach + 1) for dj in range(-reach, reach + 1)
+            if (di > 0 or dj > 0) and di * di + dj * dj <= reach * reach]
+
+
 def grid_levels(zgrid, tolerance_m, mask=None, reach=1):
     """Connected parts of a raster whose neighbouring cells differ in height by at most
     *tolerance_m* (a flood fill that follows slopes but stops at a step).
@@ -91,9 +98,7 @@ def grid_levels(zgrid, tolerance_m, mask=None, reach=1):
     flat = np.arange(zgrid.size).reshape(zgrid.shape)
     h, w = zgrid.shape
     rows, cols = [], []
-    offsets = [(di, dj) for di in range(0, reach + 1) for dj in range(-reach, reach + 1)
-               if (di > 0 or dj > 0) and di * di + dj * dj <= reach * reach]
-    for di, dj in offsets:
+    for di, dj in reach_offsets(reach):
         a = (slice(0, h - di), slice(max(-dj, 0), w - max(dj, 0)))
         b = (slice(di, h), slice(max(dj, 0), w - max(-dj, 0)))
         ok = mask[a] & mask[b] & (np.abs(zgrid[a] - zgrid[b]) <= tolerance_m)

@@ -147,17 +147,23 @@ class _Profile(NamedTuple):
     phase: float  # u0 (m): u of riser 0
 
 
-def _on_profile(u, z, d, u0, h, z0, riser_tolerance_m, tread_tolerance_m):
-    """Membership of points (u, z) in the step profile (going *d*, phase *u0*, riser *h*,
-    tread 0 at *z0*): on_tread, on_riser, k_riser (nearest riser), step (tread number)."""
+def _profile_frame(u, d, u0, riser_tolerance_m):
+    """Where points at *u* stand in a profile of going *d* and phase *u0*: step (the
+    tread's number: tread k spans the going below riser k), k_riser (the nearest riser's)
+    and near_riser (within *riser_tolerance_m* of its plane). Independent of the heights."""
     pos = (u - u0) / d
-    step = np.ceil(pos - 1e-9)  # tread k spans the going below riser k
+    step = np.ceil(pos - 1e-9)
     k_riser = np.round(pos)
-    near_riser = np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+    return step, k_riser, np.abs(u - u0 - k_riser * d) <= riser_tolerance_m
+
+
+def _on_levels(z, h, z0, step, k_riser, near_riser, tread_tolerance_m):
+    """On a tread, on a riser, given the frame (:func:`_profile_frame`), riser *h* and
+    the level *z0* of tread 0."""
     on_tread = np.abs(z - h * step - z0) <= tread_tolerance_m
     on_riser = (near_riser & (z >= z0 + k_riser * h - tread_tolerance_m)
                 & (z <= z0 + (k_riser + 1) * h + tread_tolerance_m))
-    return on_tread, on_riser, k_riser, step
+    return on_tread, on_riser
 
 
 def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
@@ -167,17 +173,48 @@ def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m
     z - h step (treads sit on it, riser points spread over a riser either side).
     Returns a :class:`_Profile`, or None where the riser range holds no height.
     """
-    step = np.ceil((u - u0) / d - 1e-9)  # tread k spans the going below riser k
+    step, k_riser, near_riser = _profile_frame(u, d, u0, riser_tolerance_m)
     best = None
     for h in np.arange(max(riser_min_m, 0.8 * slope * d), min(riser_max_m, 1.2 * slope * d) + 1e-9, 0.002):
         est = z - h * step
         hist, edges = np.histogram(est, bins=np.arange(est.min(), est.max() + 0.01, 0.005))
         z0 = edges[np.argmax(hist)] + 0.0025
-        on_tread, on_riser, k_riser, step = _on_profile(u, z, d, u0, h, z0, riser_tolerance_m, tread_tolerance_m)
+        on_tread, on_riser = _on_levels(z, h, z0, step, k_riser, near_riser, tread_tolerance_m)
         share = (on_tread | on_riser).mean()
         if best is None or share > best.share:
             best = _Profile(share, d, h, z0, on_tread, on_riser, k_riser, step, u0)
     return best
+
+
+def _refine_direction(fit, g, u, xy, z, floor, slope, riser_min_m, riser_max_m, going_min_m, going_max_m,
+                      riser_tolerance_m, tread_tolerance_m):
+    """The profile refitted along the ascent turned by the risers' tilt.
+
+    The cells' mean gradient *g* is off by a degree or so, which puts the ends of a wide
+    flight's risers (8.7 m, plaza 2) outside riser_tolerance_m. Least squares
+    u = u0 + k d + tilt v over the face points of *fit* (v across the flight, over 1 m of it);
+    the ascent turns by the tilt, and the refit is kept if it holds as many points.
+    Returns (fit, g, u): the inputs where nothing is gained.
+    """
+    across = np.array([-g[1], g[0]])
+    face = fit.on_riser & ~fit.on_tread & ~floor
+    v = xy @ across
+    if len(np.unique(fit.k_riser[face])) < 2 or np.ptp(v[face]) <= 1.0:
+        return fit, g, u
+    design = np.column_stack([fit.k_riser[face], np.ones(int(face.sum())), v[face] - v[face].mean()])
+    tilt = np.linalg.lstsq(design, u[face], rcond=None)[0][2]
+    if not 0.002 < abs(tilt) < 0.1:
+        return fit, g, u
+    g2 = g - tilt * across
+    g2 /= np.linalg.norm(g2)
+    u2 = xy @ g2
+    d2, u02 = np.polyfit(fit.k_riser[face], u2[face], 1)
+    if not going_min_m <= d2 <= going_max_m:
+        return fit, g, u
+    trial = _fit_profile(u2, z, d2, u02, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m)
+    if trial is not None and trial.share >= fit.share:
+        return trial, g2, u2
+    return fit, g, u
 
 
 def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
@@ -339,26 +376,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                 if trial is not None and trial.share >= fit.share:
                     fit = trial
             if refine_direction:
-                # ...and the risers' direction: the cells' mean gradient is off by a degree or
-                # so, which puts the ends of a wide flight's risers (8.7 m, plaza 2) outside
-                # riser_tolerance_m. Least squares u = u0 + k d + tilt v over the face points;
-                # the ascent turns by the tilt.
-                across = np.array([-g[1], g[0]])
-                face = fit.on_riser & ~fit.on_tread & ~fl
-                v = p[members, :2] @ across
-                if len(np.unique(fit.k_riser[face])) >= 2 and np.ptp(v[face]) > 1.0:
-                    design = np.column_stack([fit.k_riser[face], np.ones(int(face.sum())), v[face] - v[face].mean()])
-                    tilt = np.linalg.lstsq(design, u[face], rcond=None)[0][2]
-                    if 0.002 < abs(tilt) < 0.1:
-                        g2 = g - tilt * across
-                        g2 /= np.linalg.norm(g2)
-                        u2 = p[members, :2] @ g2
-                        d2, u02 = np.polyfit(fit.k_riser[face], u2[face], 1)
-                        if going_min_m <= d2 <= going_max_m:
-                            trial = _fit_profile(u2, zm, d2, u02, s, riser_min_m, riser_max_m, riser_tolerance_m,
-                                                 tread_tolerance_m)
-                            if trial is not None and trial.share >= fit.share:
-                                fit, g, u = trial, g2, u2
+                fit, g, u = _refine_direction(fit, g, u, p[members, :2], zm, fl, s, riser_min_m, riser_max_m,
+                                              going_min_m, going_max_m, riser_tolerance_m, tread_tolerance_m)
         share, d, h, z0, on_tread, on_riser, k_riser, step, u0 = fit
         # 3. acceptance: most points on the profile, risers that hold points off the levels
         # (inside the riser's height: flat ground a going or more in front of the bottom
@@ -406,8 +425,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
             # candidate points within the flight's footprint that lie on the profile
             box = np.flatnonzero(in_width & (u_all >= u0 + k_lo * d - riser_tolerance_m)
                                  & (u_all <= u0 + k_hi * d + riser_tolerance_m) & (stair_pt < 0))
-            e_tread, e_riser, e_k, e_step = _on_profile(u_all[box], z[box], d, u0, h, z0, riser_tolerance_m,
-                                                        tread_tolerance_m)
+            e_step, e_k, e_near = _profile_frame(u_all[box], d, u0, riser_tolerance_m)
+            e_tread, e_riser = _on_levels(z[box], h, z0, e_step, e_k, e_near, tread_tolerance_m)
             e_r = e_riser & (e_k >= k_lo) & (e_k <= k_hi)
             e_t = e_tread & (e_step > k_lo) & (e_step <= k_hi) & ~e_r
             riser_pt[box[e_r]] = True

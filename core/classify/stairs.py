@@ -34,7 +34,7 @@ from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from ..geometry import grid_levels, group_sorted
+from ..geometry import grid_levels, group_sorted, reach_offsets
 
 __all__ = ["StairDetection", "detect_stairs"]
 
@@ -43,8 +43,7 @@ __all__ = ["StairDetection", "detect_stairs"]
 _NEIGHBOURS = [(di, dj) for di in range(-2, 3) for dj in range(-2, 3)]
 #: half of the offsets within three cells: two levels this close meet (a riser's face
 #: leaves up to two cells between them)
-_CONTACTS = [(di, dj) for di in range(0, 4) for dj in range(-3, 4)
-             if (di > 0 or dj > 0) and di * di + dj * dj <= 9]
+_CONTACTS = reach_offsets(3)
 
 
 @dataclasses.dataclass
@@ -120,16 +119,13 @@ def _join_fragments(level, n_levels, grid, reach, max_cells, max_dz):
     z_med[uniq] = zs[start + (cnt - 1) // 2]
     small = cells <= max_cells
     a_all, b_all = [], []
-    for di in range(0, reach + 1):
-        for dj in range(-reach, reach + 1):
-            if (di == 0 and dj <= 0) or di * di + dj * dj > reach * reach:
-                continue
-            other = _shifted(level, di, dj, -1)
-            m = ok & (other >= 0) & (other != level)
-            a, b = level[m], other[m]
-            keep = small[a] & small[b] & (np.abs(z_med[a] - z_med[b]) <= max_dz)
-            a_all.append(a[keep])
-            b_all.append(b[keep])
+    for di, dj in reach_offsets(reach):
+        other = _shifted(level, di, dj, -1)
+        m = ok & (other >= 0) & (other != level)
+        a, b = level[m], other[m]
+        keep = small[a] & small[b] & (np.abs(z_med[a] - z_med[b]) <= max_dz)
+        a_all.append(a[keep])
+        b_all.append(b[keep])
     a_all, b_all = np.concatenate(a_all), np.concatenate(b_all)
     if not len(a_all):
         return level, n_levels
