@@ -131,6 +131,112 @@ def test_straight_stair(azimuth):
     assert s["compliant"] == 1, s["issues"]
 
 
+def l_stair_scene(seed, azimuth_deg, n1=3, n2=5, width=1.4):
+    """An L-shaped stair: n1 risers up along u, a square landing (width x width), then
+    n2 risers up along v (a right turn), sidewalks at the foot and at the top."""
+    rng = np.random.default_rng(seed)
+    u_land = (n1 - 1) * TREAD  # the landing starts where flight 1's last riser stands
+    z_land = n1 * RISER
+    parts = [(horizontal(rng, -1.5, 0.0, -0.5, width + 0.5, lambda u, v: 0 * u), C.SIDEWALK)]
+    for k in range(n1):
+        parts.append((vertical_rect(rng, k * TREAD, 0.0, width, k * RISER, (k + 1) * RISER), C.RISER))
+    for k in range(1, n1):
+        parts.append((horizontal(rng, (k - 1) * TREAD, k * TREAD, 0.0, width,
+                                 lambda u, v, z=k * RISER: 0 * u + z), C.TREAD))
+    parts.append((horizontal(rng, u_land, u_land + width, 0.0, width, lambda u, v: 0 * u + z_land), C.TREAD))
+    for j in range(n2):
+        z0 = z_land + j * RISER
+        parts.append((face_v(rng, width + j * TREAD, u_land, u_land + width, lambda v, z=z0: 0 * v + z,
+                             lambda v, z=z0 + RISER: 0 * v + z), C.RISER))
+    for j in range(1, n2):
+        parts.append((horizontal(rng, u_land, u_land + width, width + (j - 1) * TREAD, width + j * TREAD,
+                                 lambda u, v, z=z_land + j * RISER: 0 * u + z), C.TREAD))
+    top_v = width + (n2 - 1) * TREAD
+    parts.append((horizontal(rng, u_land - 0.5, u_land + width + 0.5, top_v, top_v + 1.5,
+                             lambda u, v: 0 * u + (n1 + n2) * RISER), C.SIDEWALK))
+    return to_world(parts, azimuth_deg, (2.0, 1.0))
+
+
+@pytest.mark.parametrize("azimuth", [0.0, 250.0])
+def test_l_shaped_stair(azimuth):
+    """Both flights' risers count; the turn is a landing, not a tread; each flight is
+    as wide as its risers."""
+    xyz, cls = l_stair_scene(seed=3 + int(azimuth), azimuth_deg=azimuth)
+    stairs = extract_features(xyz, cls, "iso21542")["stairs"]
+    assert len(stairs) == 1, [s["step_count"] for s in stairs]
+    s = stairs[0]
+    assert s["step_count"] == 8, s["riser_heights_m"]
+    assert s["max_flight_steps"] == 5, s["tread_depths_m"]
+    assert within(s["riser_height_m"], RISER, 0.005), s["riser_heights_m"]
+    assert within(s["tread_depth_m"], TREAD, 0.01), s["tread_depths_m"]
+    assert within(s["tread_max_m"], TREAD, 0.02), s["tread_depths_m"]
+    assert within(s["width_m"], 1.4, 0.10), s["width_m"]
+    assert within(s["total_rise_m"], 8 * RISER, 0.02)
+    assert angle_diff(s["ascent_azimuth_deg"], azimuth) <= 5.0, s["ascent_azimuth_deg"]
+
+
+def _stair_parts(rng, hidden_tread=None, mislabelled_band=None):
+    """The parts of stair_scene (u, v, z; not placed), optionally without the points of
+    one tread (hidden from the scanner) and with a band of every riser (z from its foot,
+    m) classified as tread."""
+    top_z = N_STEPS * RISER
+    run = (N_STEPS - 1) * TREAD
+    parts = [(horizontal(rng, -2.0, 0.0, -1.0, STAIR_W + 1.0, lambda u, v: 0 * u), C.SIDEWALK),
+             (horizontal(rng, run, run + 2.0, -1.0, STAIR_W + 1.0, lambda u, v: 0 * u + top_z), C.SIDEWALK)]
+    for k in range(N_STEPS):
+        p = vertical_rect(rng, k * TREAD, 0.0, STAIR_W, k * RISER, (k + 1) * RISER)
+        if mislabelled_band is None:
+            parts.append((p, C.RISER))
+        else:
+            rel = p[:, 2] - k * RISER
+            band = (rel >= mislabelled_band[0]) & (rel <= mislabelled_band[1])
+            parts += [(p[~band], C.RISER), (p[band], C.TREAD)]
+    for k in range(1, N_STEPS):
+        if k != hidden_tread:
+            parts.append((horizontal(rng, (k - 1) * TREAD, k * TREAD, 0.0, STAIR_W,
+                                     lambda u, v, z=k * RISER: 0 * u + z), C.TREAD))
+    return parts
+
+
+def test_stair_with_a_tread_not_seen():
+    """A tread no scan line reached: its two risers still count, each its own height."""
+    xyz, cls = to_world(_stair_parts(np.random.default_rng(5), hidden_tread=3), 40.0)
+    s = extract_features(xyz, cls, "iso21542")["stairs"][0]
+    assert s["step_count"] == N_STEPS, s["riser_heights_m"]
+    assert within(s["riser_max_m"], RISER, 0.01), s["riser_heights_m"]
+    assert within(s["tread_depth_m"], TREAD, 0.01), s["tread_depths_m"]
+
+
+@pytest.mark.parametrize("band", [(0.05, 0.11), (0.12, 0.16)])
+def test_stair_riser_points_classified_as_tread(band):
+    """A band of every riser classified as tread (halfway up; the top rows) is no level
+    of its own: the steps stay 7 of 0.16 m."""
+    xyz, cls = to_world(_stair_parts(np.random.default_rng(6), mislabelled_band=band), 10.0)
+    stairs = extract_features(xyz, cls, "iso21542")["stairs"]
+    assert len(stairs) == 1
+    s = stairs[0]
+    assert s["step_count"] == N_STEPS, s["riser_heights_m"]
+    assert within(s["riser_min_m"], RISER, 0.01) and within(s["riser_max_m"], RISER, 0.01), s["riser_heights_m"]
+    assert within(s["tread_depth_m"], TREAD, 0.01), s["tread_depths_m"]
+
+
+def test_stair_foot_on_a_sloping_sidewalk():
+    """A stair set into a sidewalk that rises 6 % along its ascent, beside it too: the
+    bottom riser is measured from the sidewalk in front of it, not from all the ground
+    near the stair (which beside its upper steps is higher)."""
+    rng = np.random.default_rng(7)
+    slope = 0.06
+    run = (N_STEPS - 1) * TREAD
+    parts = _stair_parts(rng)
+    parts[0] = (horizontal(rng, -2.0, 0.0, -1.0, STAIR_W + 1.0, lambda u, v: slope * u), C.SIDEWALK)
+    for v0, v1 in ((-1.0, -0.02), (STAIR_W + 0.02, STAIR_W + 1.0)):
+        parts.append((horizontal(rng, 0.0, run, v0, v1, lambda u, v: slope * u), C.SIDEWALK))
+    xyz, cls = to_world(parts, 0.0)
+    s = extract_features(xyz, cls, "iso21542")["stairs"][0]
+    assert s["step_count"] == N_STEPS, s["riser_heights_m"]
+    assert within(s["riser_heights_m"][0], RISER, 0.01), s["riser_heights_m"]
+
+
 # ---------------------------------------------------------------- 2. curbs
 
 CURB_H, LOW_H, CURB_LEN = 0.12, 0.01, 20.0

@@ -44,42 +44,195 @@ def _direction(xy):
     return vec[:, 0], c
 
 
-def _faces(r_pts, ascent, gap_m, min_points=3):
-    """Riser faces of a staircase: its riser points split along the ascent where they jump
-    by more than *gap_m* (faces of a flight lie a tread apart, each is thin along the
-    ascent). A group long along the ascent is the second flight of a turning stair: it is
-    split across instead. Sorted by height; each: centre, normal (toward the ascent),
-    height (z extent), length (extent along the face), n."""
-    perp = np.array([-ascent[1], ascent[0]])
-    groups = []
-    for g in _split_1d(r_pts[:, :2] @ ascent, gap_m):
-        u = r_pts[g, :2] @ ascent
-        if len(g) >= min_points and np.ptp(u) > 0.5:
-            groups += [(g[h], perp) for h in _split_1d(r_pts[g, :2] @ perp, gap_m)]
-        else:
-            groups.append((g, ascent))
+def _plan_normals(xy, k=12, radius_m=0.15):
+    """Each point's normal in plan: the direction of least spread of its nearest
+    neighbours in plan (at most *k*, within *radius_m*: well under a tread, so the faces of
+    two risers do not mix; a vertical face is a line in plan), and how line-like that
+    neighbourhood is (1 - smallest / largest eigenvalue; 0 for a round blob or fewer
+    than 3 neighbours).
+
+    xy : ndarray (N, 2). Returns normals (N, 2), linearity (N,). O(N k log N).
+    """
+    k = min(k, len(xy))
+    dist, idx = cKDTree(xy).query(xy, k=k, distance_upper_bound=radius_m)
+    ok = np.isfinite(dist)
+    idx = np.where(ok, idx, 0)
+    w_nb = ok.astype(float)
+    count = w_nb.sum(axis=1)
+    nb = xy[idx]
+    mean = (nb * w_nb[..., None]).sum(axis=1) / count[:, None]
+    nb = (nb - mean[:, None, :]) * w_nb[..., None]
+    w, vec = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb) / count[:, None, None])
+    linear = np.where(count >= 3, 1.0 - w[:, 0] / np.maximum(w[:, 1], 1e-12), 0.0)
+    return vec[:, :, 0], linear
+
+
+def _face_directions(normals, linear, spread_deg=20.0, min_share=0.15):
+    """The one or two plan directions riser faces face (a straight flight; the two flights
+    of a turning stair), from the points' plan normals (axial: n and -n are one).
+
+    Returns a list of unit vectors and each point's direction index (-1: none).
+    """
+    theta = np.arctan2(normals[:, 1], normals[:, 0]) % np.pi
+    good = linear > 0.8
+    label = np.full(len(theta), -1)
+    dirs = []
+    bins = np.arange(0.0, np.pi + 1e-9, np.radians(5.0))
+    for _ in range(2):
+        free = good & (label < 0)
+        if free.sum() < max(5, min_share * good.sum()):
+            break
+        hist, _ = np.histogram(theta[free], bins=bins)
+        hist = hist + np.roll(hist, 1) + np.roll(hist, -1)  # axial: the ends wrap
+        peak = (np.argmax(hist) + 0.5) * np.radians(5.0)
+        near = free & (np.abs(np.cos(theta - peak)) > math.cos(math.radians(spread_deg)))
+        if near.sum() < max(5, min_share * good.sum()):
+            break
+        # axial mean: the doubled angles' mean, halved
+        t = 0.5 * math.atan2(np.sin(2 * theta[near]).sum(), np.cos(2 * theta[near]).sum())
+        if dirs and abs(math.cos(t - math.atan2(dirs[0][1], dirs[0][0]))) > math.cos(math.radians(45.0)):
+            break
+        label[good & (label < 0) & (np.abs(np.cos(theta - t)) > math.cos(math.radians(spread_deg)))] = len(dirs)
+        dirs.append(np.array([math.cos(t), math.sin(t)]))
+    return dirs, label
+
+
+def _faces(r_pts, t_pts, ascent, gap_m, min_points=3, max_height_m=0.3):
+    """Riser faces of a staircase, bottom to top.
+
+    Each riser point's plan normal is taken from its neighbours (:func:`_plan_normals`);
+    the points are grouped by the one or two directions the faces face (a turning stair
+    has two), and in each direction split where their offsets along it jump by more than
+    *gap_m* (the faces of a flight stand a tread apart). A group taller than
+    *max_height_m* is no riser (a stair's side wall, coplanar side faces of its steps);
+    one shorter than 0.2 m along itself is noise.
+
+    r_pts, t_pts : ndarray (R, 3), (T, 3) riser and tread points
+    ascent : ndarray (2,), the coarse ascent (orients a direction with one face only)
+
+    Returns a list of dict: ``idx`` (rows of *r_pts*), ``centre``, ``normal`` (toward the
+    ascent), ``dir`` (direction index), ``n``, ``length`` (along the face), ``height``,
+    ``z_mid``; sorted by ``z_mid``.
+    """
+    if len(r_pts) < max(min_points, 5):
+        return []
+    normals, linear = _plan_normals(r_pts[:, :2])
+    dirs, label = _face_directions(normals, linear)
     faces = []
-    for g, normal in groups:
-        if len(g) < min_points:
+    for di, d in enumerate(dirs):
+        sub = np.flatnonzero(label == di)
+        for g in _split_1d(r_pts[sub, :2] @ d, gap_m):
+            idx = sub[g]
+            if len(idx) < min_points:
+                continue
+            q = r_pts[idx]
+            v = q[:, :2] @ np.array([-d[1], d[0]])
+            # 2nd-98th percentile of evenly spread points covers 96 % of the extent
+            length = float(np.percentile(v, 98) - np.percentile(v, 2)) / 0.96
+            height = float(np.percentile(q[:, 2], 98) - np.percentile(q[:, 2], 2))
+            if length < 0.2 or height > max_height_m:
+                continue
+            faces.append({"idx": idx, "centre": q[:, :2].mean(axis=0), "normal": d, "dir": di,
+                          "n": len(idx), "length": length, "height": height, "z_mid": float(np.median(q[:, 2])),
+                          "z_lo": float(np.percentile(q[:, 2], 2)), "z_hi": float(np.percentile(q[:, 2], 98))})
+    # each direction's normal refined from all its faces' points, each face about its own
+    # centre (a face of a few scan columns gives a poor normal alone); then oriented toward
+    # the ascent: the faces' offsets grow with their height; a direction with one face:
+    # toward the treads above it, else the coarse ascent
+    for di in range(len(dirs)):
+        fs = sorted((f for f in faces if f["dir"] == di), key=lambda f: f["z_mid"])
+        if not fs:
             continue
-        q = r_pts[g]
-        along = np.array([-normal[1], normal[0]])
-        v = q[:, :2] @ along
-        # 2nd-98th percentile of evenly spread points covers 96 % of the extent
-        length = float(np.percentile(v, 98) - np.percentile(v, 2)) / 0.96
-        if length < 0.2:
-            continue
-        # a turned flight climbs toward +perp or -perp: whichever way its faces rise
-        faces.append({"centre": q[:, :2].mean(axis=0), "normal": normal, "n": len(q), "length": length,
-                      "height": float(np.percentile(q[:, 2], 98) - np.percentile(q[:, 2], 2)),
-                      "z_mid": float(np.median(q[:, 2]))})
+        refined, _ = _direction(np.concatenate([r_pts[f["idx"], :2] - f["centre"] for f in fs]))
+        d = refined if refined is not None and abs(refined @ fs[0]["normal"]) > 0.95 else fs[0]["normal"]
+        for f in fs:
+            f["normal"] = d
+        if len(fs) >= 2:
+            sign = sum((f1["centre"] - f0["centre"]) @ d for f0, f1 in zip(fs[:-1], fs[1:]))
+        else:
+            f = fs[0]
+            up = t_pts[(t_pts[:, 2] > f["z_mid"] + 0.02)
+                       & (np.linalg.norm(t_pts[:, :2] - f["centre"], axis=1) < 1.0)]
+            sign = (up[:, :2].mean(axis=0) - f["centre"]) @ d if len(up) >= 3 else ascent @ d
+        if sign < 0:
+            for f in fs:
+                f["normal"] = -f["normal"]
     faces.sort(key=lambda f: f["z_mid"])
-    for f0, f1 in zip(faces[:-1], faces[1:]):  # orient each normal toward the next face up
-        if (f1["centre"] - f0["centre"]) @ f0["normal"] < 0 and abs(f0["normal"] @ f1["normal"]) > 0.9:
-            f0["normal"] = -f0["normal"]
-    if len(faces) >= 2 and abs(faces[-1]["normal"] @ faces[-2]["normal"]) > 0.9:
-        faces[-1]["normal"] = faces[-2]["normal"] * np.sign(faces[-1]["normal"] @ faces[-2]["normal"])
     return faces
+
+
+def _risers(all_levels, faces, group_gap_m):
+    """The risers of a staircase, bottom to top, from its levels and its faces.
+
+    Between two consecutive levels stands one riser, or as many as the faces show at
+    distinct heights there (a tread no scan line reached: two risers between the levels
+    seen); faces below the lowest level or above the highest are risers of their own
+    (the ground there not seen). Their heights: the level difference, shared by the
+    risers between the two levels; a riser outside the levels has the flight's typical
+    one (the median of the others), else its face's extent.
+
+    Returns a list of dict: ``height``, ``face`` (the best-seen face or None), ``top``
+    (the level on top of it, None outside the levels).
+    """
+    lv = list(all_levels)
+    edges = [-math.inf] + lv + [math.inf]
+    spans = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        fs = sorted((f for f in faces if lo < f["z_mid"] < hi), key=lambda f: f["z_mid"])
+        groups = []
+        for f in fs:
+            if groups and f["z_mid"] - groups[-1][-1]["z_mid"] <= group_gap_m:
+                groups[-1].append(f)
+            else:
+                groups.append([f])
+        spans.append((lo, hi, [max(g, key=lambda f: f["n"]) for g in groups]))
+    single = [hi - lo for lo, hi, g in spans if math.isfinite(lo) and math.isfinite(hi) and len(g) <= 1]
+    typical = float(np.median(single)) if single else None
+    risers = []
+    for lo, hi, reps in spans:
+        finite = math.isfinite(lo) and math.isfinite(hi)
+        if finite:
+            k = max(1, len(reps))
+            if typical is not None:
+                # as many risers as the typical one fits; a level difference of 1.5 typical
+                # risers or more holds a tread no scan line reached
+                fit = int(round((hi - lo) / typical))
+                k = max(1, fit) if (hi - lo) >= 1.5 * typical else max(1, min(k, fit))
+            reps = reps if len(reps) == k else (sorted(reps, key=lambda f: -f["n"])[:k] if len(reps) > k else
+                                                reps + [None] * (k - len(reps)))
+            reps = sorted(reps, key=lambda f: math.inf if f is None else f["z_mid"])
+            for j, f in enumerate(reps):
+                risers.append({"height": (hi - lo) / k, "face": f, "top": hi if j == k - 1 else None})
+        else:
+            for f in reps:
+                risers.append({"height": typical if typical is not None else f["height"] / 0.96, "face": f,
+                               "top": None})
+    return risers
+
+
+def _depths(risers, r_pts, parallel_cos=0.9):
+    """Each tread's depth (between riser i and i + 1) and whether it is a landing.
+
+    Consecutive seen faces that face one way bound a run of treads: their distance along
+    the faces' common normal, shared by the treads between them (a riser not seen between
+    two that are). Faces that turn bound a landing, and so does a tread deeper than 0.8 m.
+
+    Returns depths (list of float or None, len(risers) - 1) and landing flags.
+    """
+    n = len(risers)
+    depths, landing = [None] * max(0, n - 1), [False] * max(0, n - 1)
+    seen = [i for i, r in enumerate(risers) if r["face"] is not None]
+    for a, b in zip(seen[:-1], seen[1:]):
+        fa, fb = risers[a]["face"], risers[b]["face"]
+        if abs(fa["normal"] @ fb["normal"]) < parallel_cos:
+            for i in range(a, b):
+                landing[i] = True
+            continue
+        d = float((fb["centre"] - fa["centre"]) @ fa["normal"]) / (b - a)
+        for i in range(a, b):
+            depths[i] = d if d > 0 else None
+            landing[i] = d > 0.8
+    return depths, landing
 
 
 def stair_failures(rec, standard):
@@ -118,6 +271,122 @@ def stair_failures(rec, standard):
 def stair_issues(rec, standard):
     """The rules of *standard* a stair record breaks, as a list of text."""
     return [f[0] for f in stair_failures(rec, standard)]
+
+
+def _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_gap_m, reach_m=0.35):
+    """The ground levels just below a stair's lowest tread and just above its highest
+    (None where not seen).
+
+    The bottom: the walkable points within *reach_m* in front of the lowest riser face,
+    along its length (it stands on them; on a sloping street only the ground at its foot
+    has its height), their height fitted as a line across the face and taken at the face;
+    the top likewise behind the highest face. Without faces: the walkable points within
+    *reach_m* of all the stair's points. Of the heights there, the highest cluster below
+    the lowest tread (the lowest above the highest) that is not halfway up a face.
+    """
+    if gtree is None:
+        return None, None
+
+    def near(probe):
+        hits = gtree.query_ball_point(probe[:, :2], reach_m)
+        return gidx[np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits] +
+                                             [np.zeros(0, np.int64)]))]
+
+    def beside(face, side):
+        """Heights and distances from the face of the ground on one side of it (-1: in
+        front, +1: behind), along its length: not the ground at its ends (a side path)."""
+        g = near(r_pts[face["idx"]])
+        rel = xyz[g, :2] - face["centre"]
+        dist = rel @ face["normal"] * side
+        along = rel @ np.array([-face["normal"][1], face["normal"][0]])
+        keep = (dist > 0) & (np.abs(along) < 0.5 * face["length"])
+        return xyz[g[keep], 2], dist[keep]
+
+    def free(z):
+        # a level lies at a face's foot or top, never halfway up it
+        return not any(f["z_lo"] + 0.025 < z < f["z_hi"] - 0.025 for f in faces)
+
+    def level(z, dist, lo, hi, highest):
+        sel = (z > lo) & (z < hi)
+        z, dist = z[sel], (None if dist is None else dist[sel])
+        groups = [g for g in _split_1d(z, level_gap_m) if len(g) >= 5]
+        for g in (groups[::-1] if highest else groups):
+            zl = float(np.median(z[g]))
+            if not free(zl):
+                continue
+            if dist is not None and np.ptp(dist[g]) > 0.05:
+                # the ground's height at the face: a sloping sidewalk meets it lower or higher
+                slope, at_face = np.polyfit(dist[g], z[g], 1)
+                if abs(slope) < 0.15:
+                    zl = float(at_face)
+            return zl
+        return None
+
+    low_face = faces[0] if faces and faces[0]["z_mid"] < levels[0] else None
+    high_face = faces[-1] if faces and faces[-1]["z_mid"] > levels[-1] else None
+    zg_all = xyz[near(pts[~is_tread] if (~is_tread).sum() >= 10 else pts), 2]
+    zb, db = beside(low_face, -1) if low_face is not None else (zg_all, None)
+    za, da = beside(high_face, +1) if high_face is not None else (zg_all, None)
+    bottom = level(zb, db, levels[0] - 0.3, levels[0] - level_gap_m, highest=True)
+    top = level(za, da, levels[-1] + level_gap_m, levels[-1] + 0.3, highest=False)
+    return bottom, top
+
+
+def _surface_kind(pts, k=10, radius_m=0.08):
+    """Whether each point lies on a horizontal (+1) or a vertical (-1) surface, from its
+    neighbours in 3-d (at most *k* within *radius_m*: a riser or a tread, not both, when
+    the scan is dense); 0 where that cannot be told (fewer than 5 neighbours, a tilted
+    or curved neighbourhood).
+
+    pts : ndarray (N, 3). Returns ndarray (N,) of int8. O(N k log N).
+    """
+    k = min(k, len(pts))
+    dist, idx = cKDTree(pts).query(pts, k=k, distance_upper_bound=radius_m)
+    ok = np.isfinite(dist)
+    count = ok.sum(axis=1)
+    nb = pts[np.where(ok, idx, 0)]
+    mean = (nb * ok[..., None]).sum(axis=1) / count[:, None]
+    nb = (nb - mean[:, None, :]) * ok[..., None]
+    w, vec = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb) / count[:, None, None])
+    nz = np.abs(vec[:, 2, 0])
+    planar = w[:, 0] < 0.1 * w[:, 1]
+    out = np.zeros(len(pts), dtype=np.int8)
+    out[(count >= 5) & planar & (nz > 0.9)] = 1
+    out[(count >= 5) & planar & (nz < 0.3)] = -1
+    return out
+
+
+def _rows_to_risers(pts, is_tread, levels, line_m=0.015, patch_m=0.02):
+    """Levels that are a line in plan between two levels that are patches, one riser
+    apart: a scan line across a riser classified as tread (a riser seen from above its
+    foot shows a row or two of points), which would stand as a level halfway up the step.
+    Its points become riser points and the level goes.
+
+    A level's spread is the standard deviation of its points (within 1.5 cm of it) across
+    their main plan direction: under *line_m* a line, over *patch_m* a patch. A line
+    with no patch on one side, or more than 1.5 risers between its neighbours, is a tread
+    seen by one scan line (a far flight) and stays.
+
+    Returns the levels kept and the new tread mask.
+    """
+    spreads = []
+    for lz in levels:
+        q = pts[is_tread & (np.abs(pts[:, 2] - lz) <= 0.015), :2]
+        spreads.append(math.sqrt(max(np.linalg.eigvalsh(np.cov((q - q.mean(axis=0)).T))[0], 0.0))
+                       if len(q) >= 3 else 0.0)
+    patch = [s > patch_m for s in spreads]
+    patch_z = [lz for lz, p in zip(levels, patch) if p]
+    if len(patch_z) < 2:
+        return levels, is_tread
+    riser = float(np.median(np.diff(patch_z)))
+    rows = [levels[i] for i in range(1, len(levels) - 1)
+            if spreads[i] < line_m and patch[i - 1] and patch[i + 1] and levels[i + 1] - levels[i - 1] < 1.5 * riser]
+    if not rows:
+        return levels, is_tread
+    is_tread = is_tread.copy()
+    for lz in rows:
+        is_tread[is_tread & (np.abs(pts[:, 2] - lz) <= 0.015)] = False
+    return [lz for lz in levels if lz not in rows], is_tread
 
 
 def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1, face_gap_m=0.1):
@@ -163,29 +432,19 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         if len(members) < 15 or is_tread.sum() < 5 or (~is_tread).sum() < 3:
             continue
         pts = xyz[members]
+        # the measurement trusts the surface a point lies on over its class: a patch of a
+        # riser classified as tread would be a level of its own, halfway up a step
+        kind = _surface_kind(pts)
+        is_tread = np.where(kind == 1, True, np.where(kind == -1, False, is_tread))
+        if is_tread.sum() < 5 or (~is_tread).sum() < 3:
+            continue
         levels = list(_clusters(pts[is_tread, 2], level_gap_m, max(3, int(0.03 * is_tread.sum()))))
         if not levels:
             continue
-        # the ground below the lowest tread and above the highest, beside the stair
-        bottom = top = None
-        if gtree is not None:
-            # ground touching the stair: within 0.35 m of its risers (the bottom riser stands
-            # on the sidewalk), of all its points when it has few risers
-            probe = pts[~is_tread] if (~is_tread).sum() >= 10 else pts
-            near = np.unique(np.concatenate([np.asarray(a, dtype=np.int64) for a in
-                                             gtree.query_ball_point(probe[:, :2], 0.35)] + [np.zeros(0, np.int64)]))
-            zg = xyz[gidx[near], 2]
-            below = zg[(zg < levels[0] - level_gap_m) & (zg > levels[0] - 0.3)]
-            above = zg[(zg > levels[-1] + level_gap_m) & (zg < levels[-1] + 0.3)]
-            if len(below) >= 5:
-                bottom = float(_clusters(below, level_gap_m, 1)[-1])
-            if len(above) >= 5:
-                top = float(_clusters(above, level_gap_m, 1)[0])
-        all_levels = ([bottom] if bottom is not None else []) + levels + ([top] if top is not None else [])
-        r_pts = pts[~is_tread]
-        if len(all_levels) < 2 and (~is_tread).sum() < 3:
+        levels, is_tread = _rows_to_risers(pts, is_tread, levels)
+        if not levels or is_tread.sum() < 5 or (~is_tread).sum() < 3:
             continue
-        t_pts = pts[is_tread]
+        r_pts, t_pts = pts[~is_tread], pts[is_tread]
         lv = np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
         # ascent: from the lowest level's treads to the highest's; else across the risers
         a_xy = t_pts[lv == len(levels) - 1, :2].mean(axis=0) - t_pts[lv == 0, :2].mean(axis=0)
@@ -201,39 +460,22 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         normal, _ = _direction(r_pts[:, :2]) if len(r_pts) >= 10 else (None, None)
         if normal is not None and abs(normal @ ascent) > math.cos(math.radians(35)):
             ascent = normal if normal @ ascent > 0 else -normal
-        # riser faces, a tread apart along the ascent
-        faces = _faces(r_pts, ascent, face_gap_m)
-        for f in faces:
-            if abs(f["normal"] @ ascent) > 0.9 and f["normal"] @ ascent < 0:
-                f["normal"] = -f["normal"]
-        # risers: consecutive levels where both are seen; the faces when they show more
-        # steps than the levels do (a tread or the top hidden from the scanner)
-        level_risers = list(np.diff(all_levels)) if len(all_levels) >= 2 else []
-        if len(faces) > len(level_risers):
-            # each face's height: the levels seen just below and above it, else its extent
-            lv_arr = np.array(all_levels)
-            paired = []
-            for f in faces:
-                lo, hi = lv_arr[lv_arr < f["z_mid"]], lv_arr[lv_arr > f["z_mid"]]
-                pair = (hi.min() - lo.max()) if len(lo) and len(hi) else None
-                paired.append(pair if pair is not None and pair < 1.5 * f["height"] + 0.02 else None)
-            known = [r for r in paired if r is not None]
-            # a face without both levels seen: the flight's measured riser, else its extent
-            risers = np.array([r if r is not None else (float(np.median(known)) if known else f["height"])
-                               for r, f in zip(paired, faces)])
-        else:
-            risers = np.array(level_risers)
-        # treads: the distance between consecutive faces along the lower one's normal
-        # (parallel faces); a turn or a deep level is a landing
-        depths, landing = [], []
-        for f0, f1 in zip(faces[:-1], faces[1:]):
-            if abs(f0["normal"] @ f1["normal"]) > 0.9:
-                d = float((f1["centre"] - f0["centre"]) @ f0["normal"])
-                depths.append(d if d > 0 else None)
-                landing.append(d > 0.8)
-            else:
-                depths.append(None)
-                landing.append(True)
+        faces = _faces(r_pts, t_pts, ascent, face_gap_m)
+        # a tread level lies at a face's top or foot, never halfway up it: a "level" inside
+        # a face is riser points taken for tread (the top row of a riser seen from below)
+        inside = [lz for lz in levels if any(f["z_lo"] + 0.025 < lz < f["z_hi"] - 0.025 for f in faces)]
+        if inside and len(inside) < len(levels):
+            levels = [lz for lz in levels if lz not in inside]
+            lv = np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
+        bottom, top = _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_gap_m)
+        all_levels = ([bottom] if bottom is not None else []) + levels + ([top] if top is not None else [])
+        if len(all_levels) < 2 and len(r_pts) < 3:
+            continue
+        risers = _risers(all_levels, faces, group_gap_m=level_gap_m + 0.01)
+        if not risers:
+            continue
+        riser_h = np.array([r["height"] for r in risers])
+        depths, landing = _depths(risers, r_pts)
         flight_depths = [d for d, la in zip(depths, landing) if d is not None and not la]
         if not flight_depths:
             # no two parallel faces: the treads' own extent along the ascent
@@ -241,12 +483,25 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
                 u = t_pts[lv == li, :2] @ ascent
                 if len(u) >= 5 and np.ptp(u) < 0.8:
                     flight_depths.append(float(np.percentile(u, 98) - np.percentile(u, 2)))
+        # the ascent reported: the lowest seen face's normal
+        if faces:
+            ascent = next(r["face"] for r in risers if r["face"] is not None)["normal"]
         # width: the longest riser face (faces are often seen in part only, behind
         # handrails or parked cars), at most the extent of all the stair's points across
         perp = np.array([-ascent[1], ascent[0]])
         v = pts[:, :2] @ perp
         extent = (np.percentile(v, 98) - np.percentile(v, 2)) / 0.96
         lengths = [f["length"] for f in faces if f["n"] >= 5]
+        if faces:
+            # the treads between the lowest and the highest face, as long as the faces
+            # (a face's ends are often hidden, a tread's seen from above)
+            along = np.array([-ascent[1], ascent[0]])
+            zf = [f["z_mid"] for f in faces]
+            for li, zl in enumerate(levels):
+                if min(zf) < zl < max(zf):
+                    q = t_pts[(lv == li) & (np.abs(t_pts[:, 2] - zl) < 0.03), :2] @ along
+                    if len(q) >= 20:
+                        lengths.append(float(np.percentile(q, 98) - np.percentile(q, 2)) / 0.96)
         widths = [min(max(lengths), extent)] if lengths else [extent]
         cuts = [k + 1 for k, la in enumerate(landing) if la]
         flights = [len(f) for f in np.split(np.arange(len(risers)), [c for c in cuts if c < len(risers)]) if len(f)]
@@ -258,16 +513,15 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         az = math.degrees(math.atan2(ascent[0], ascent[1])) % 360.0
         rec = {
             "geometry": poly, "highway": "steps", "step_count": int(len(risers)),
-            "riser_height_m": round(float(np.mean(risers)), 4), "riser_min_m": round(float(risers.min()), 4),
-            "riser_max_m": round(float(risers.max()), 4),
+            "riser_height_m": round(float(np.mean(riser_h)), 4), "riser_min_m": round(float(riser_h.min()), 4),
+            "riser_max_m": round(float(riser_h.max()), 4),
             "tread_depth_m": round(float(np.mean(flight_depths)), 4) if flight_depths else None,
             "tread_min_m": round(float(np.min(flight_depths)), 4) if flight_depths else None,
             "tread_max_m": round(float(np.max(flight_depths)), 4) if flight_depths else None,
-            "width_m": round(float(np.median(widths)), 3), "total_rise_m": round(float(all_levels[-1] - all_levels[0] if len(faces) <= len(level_risers)
-                                             else risers.sum()), 4),
+            "width_m": round(float(np.median(widths)), 3), "total_rise_m": round(float(riser_h.sum()), 4),
             "ascent_azimuth_deg": round(az, 1) % 360.0, "incline": "up", "ramp_nearby": 0, "compliant": 1, "issues": "",
             "point_count": int(len(members)), "max_flight_steps": int(max(flights)),
-            "xy": pts[:, :2].mean(axis=0), "riser_heights_m": [round(float(r), 4) for r in risers],
+            "xy": pts[:, :2].mean(axis=0), "riser_heights_m": [round(float(r), 4) for r in riser_h],
             "tread_depths_m": [None if d is None else round(d, 4) for d in depths],
         }
         failures = stair_failures(rec, standard)
@@ -275,7 +529,7 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         rec["compliant"] = int(not failures)
         rec["failures"] = failures
         stairs.append(rec)
-        face_z = np.array([f["z_mid"] for f in faces])
+        tops = [r["top"] for r in risers]
         for li, zl in enumerate(levels):
             m = lv == li
             tp = t_pts[m & (np.abs(t_pts[:, 2] - zl) < 0.05)]
@@ -285,12 +539,11 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
             sp = polygonize(fill_gaps(sg.occupancy(tp[:, :2]), 1.5), sg)
             if sp is None:
                 continue
-            below = int(np.sum(face_z < zl)) - 1  # the face just below this tread
-            lvl = list(all_levels).index(zl)
-            height = (all_levels[lvl] - all_levels[lvl - 1]) if lvl >= 1 else (
-                faces[below]["height"] if below >= 0 else None)
-            depth = depths[below] if 0 <= below < len(depths) else None
-            is_landing = (depth is None and li == len(levels) - 1) or (depth is not None and depth > 0.8)
+            below = tops.index(zl) if zl in tops else None  # the riser this tread tops
+            height = risers[below]["height"] if below is not None else None
+            depth = depths[below] if below is not None and below < len(depths) else None
+            is_landing = ((below is not None and below < len(landing) and landing[below])
+                          or (depth is None and li == len(levels) - 1))
             steps.append({"geometry": sp, "stair_index": len(stairs) - 1, "step_index": li + 1,
                           "height_m": None if height is None else round(float(height), 4),
                           "depth_m": None if depth is None else round(depth, 4),

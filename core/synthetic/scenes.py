@@ -215,14 +215,18 @@ class _Street:
 
     # -- stairs and ramps -----------------------------------------------------------
     def add_flight(self, frame, u0, z_base, n_risers, riser_m, tread_m, v_range, last_depth,
-                   sid, first_is_landing=False, side_labels=C.OTHER):
+                   sid, first_is_landing=False, side_labels=C.OTHER, z_top=None):
         """Build a straight flight of boxes in *frame*, ascending along +u from *u0*.
 
         Riser k (1-based) stands at ``u0 + (k-1)*tread``; the top of the last box is a
-        landing of depth *last_depth* (labelled tread). Returns riser heights (m), tread
+        landing of depth *last_depth* (labelled tread). With *z_top* the risers are
+        shifted to sum to ``z_top - z_base`` (a flight that must meet a given level; the
+        same random numbers are drawn either way). Returns riser heights (m), tread
         depths (m), the top height and the u where the flight ends.
         """
         risers = np.full(n_risers, riser_m) + self.rng.uniform(-0.004, 0.004, n_risers)
+        if z_top is not None:
+            risers += (z_top - z_base - risers.sum()) / n_risers
         treads = np.full(max(n_risers - 1, 0), tread_m) + self.rng.uniform(-0.005, 0.005, max(n_risers - 1, 0))
         z_bottom = z_base - 0.3
         z = z_base
@@ -296,20 +300,35 @@ class _Street:
         return xl, xl + width, (n2 - 1) * tread + porch
 
     def add_terrace(self, s, x0, length, depth, rise, ramp_slope):
-        """A raised pedestrian terrace against the facade, a ramp at one end, a stair at the other."""
+        """A raised pedestrian terrace against the facade, a ramp at one end, a stair at the other.
+
+        The terrace stands *rise* above the foot of its stair, so the stair's top riser
+        meets its edge on a sloping street too; the ramp keeps its length
+        (``rise / ramp_slope``) and climbs from the sidewalk at its foot to the terrace,
+        its true running slope recorded. (The layout and the random numbers drawn are
+        those of a level street.)
+        """
         sd = self.side[s]
         W = sd["width"]
         d0 = W - depth
         z_ground = float(self.z_sidewalk(s, x0, d0))
-        z_top = z_ground + rise
         tid, rid, stid = self.new_id(), self.new_id(), self.new_id()
+        # the stair at the far end, ascending toward -x onto the terrace: its foot's height
+        n = max(2, int(np.ceil(rise / 0.17)))
+        riser = rise / n
+        tread = float(self.rng.uniform(0.30, 0.34))
+        run = (n - 1) * tread
+        z_base = float(self.z_sidewalk(s, x0 + length + run, d0 + depth / 2))
+        z_top = z_base + rise
         f = self.frame(s, x0, d0, "x")
         vr = self.toward_facade(f, s, depth)
-        self.mesh.add_box(f, (0.0, length), vr, (z_ground - 0.3, z_top),
+        self.mesh.add_box(f, (0.0, length), vr, (min(z_ground, z_base) - 0.3, z_top),
                           {"top": C.SIDEWALK, "right": C.OTHER, "left": C.OTHER}, tid)
         # ramp: from x0 - ramp_len up to the terrace, full terrace depth
         ramp_len = rise / ramp_slope
         fr = self.frame(s, x0 - ramp_len, d0, "x")
+        z_foot = float(self.z_sidewalk(s, x0 - ramp_len, d0 + depth / 2))
+        ramp_slope = (z_top - z_foot) / ramp_len
 
         def z_ramp(X, Y):
             base = self._z_sw_xy(s, X, Y)
@@ -323,20 +342,15 @@ class _Street:
         self.mesh.add_wall(np.column_stack([edge, self.z_sidewalk(s, xs, d0) - 0.05]),
                            np.column_stack([edge, z_ramp(edge[:, 0], edge[:, 1])]), C.OTHER, rid)
         self.objects["ramps"].append({
-            "id": rid, "kind": "ramp", "side": s, "running_slope_pct": 100 * ramp_slope, "rise_m": rise,
+            "id": rid, "kind": "ramp", "side": s, "running_slope_pct": 100 * ramp_slope, "rise_m": z_top - z_foot,
             "length_m": ramp_len, "width_m": depth, "cross_slope_pct": 0.0,
             "ascent_azimuth_deg": fr.azimuth_deg(),
             "footprint": self._fp(fr, 0.0, ramp_len, *vr)})
-        # stair at the far end, ascending toward -x onto the terrace
-        n = max(2, int(np.ceil(rise / 0.17)))
-        riser = rise / n
-        tread = float(self.rng.uniform(0.30, 0.34))
-        run = (n - 1) * tread
         fs = self.frame(s, x0 + length + run, d0, "-x")
         vs = self.toward_facade(fs, s, depth)
-        z_base = float(self.z_sidewalk(s, x0 + length + run, d0 + depth / 2))
-        risers, treads, _, _ = self.add_flight(fs, 0.0, z_base, n, riser, tread, vs, 0.0, stid)
-        # the last riser meets the terrace edge; the terrace top is the landing (sidewalk)
+        # the last riser meets the terrace edge (risers shifted by their jitter's sum); the
+        # terrace top is the landing (sidewalk)
+        risers, treads, _, _ = self.add_flight(fs, 0.0, z_base, n, riser, tread, vs, 0.0, stid, z_top=z_top)
         self.objects["stairs"].append(self._stair_record(stid, "straight", s, risers, treads, depth, fs,
                                                          coplanar=False, footprint=self._fp(fs, 0.0, run, *vs), base_z=z_base))
         self.objects["sidewalks"].append({"id": tid, "side": s, "what": "terrace", "width_m": depth,
