@@ -16,8 +16,10 @@ the classifying), and its layers are extracted with the ISO 21542 profile. Match
   ``height_m`` of the measured curb features over it (within 0.5 m of the true line); a
   lowered stretch is found when lowered/flush features cover half of it;
 - a true sidewalk is compared with the measured sidewalk that overlaps its footprint most,
-  when that covers at least half the footprint (``surface_min_width_m``: the generator's widths ignore obstacles; ``min_width_m`` with
-  obstacles subtracted is printed beside it);
+  when that covers at least half the footprint (``surface_min_width_m``: the generator's
+  widths ignore obstacles; ``min_width_m`` with obstacles subtracted is printed beside
+  it); a plaza and the street sidewalk it continues at the same level are one surface,
+  their widths added;
 - a true ramp or curb ramp is compared with the measured ramp of its kind nearest its
   footprint (within 1 m).
 Scenes and classified clouds are kept in --workdir and reused when present.
@@ -115,10 +117,8 @@ def _measure_scene(folder, labelled, std):
                                   "coverage": min(1.0, covered / max(s1 - s0, 1e-9)),
                                   "lowered_cover": low_cov / max(s1 - s0, 1e-9)})
     # sidewalks
-    for t in objects["sidewalks"]:
-        if "footprint" not in t:  # the plaza's upper terrace has no outline in the truth
-            continue
-        fp = shapely.Polygon(t["footprint"])
+    for t in _walk_surfaces(objects["sidewalks"]):
+        fp = t["footprint"]
         best = max(layers["sidewalks"], key=lambda m: m["geometry"].intersection(fp).area, default=None)
         # matched when it covers half the true footprint (a terrace the classifier missed is
         # not compared with the street-level sidewalk beside it)
@@ -134,6 +134,27 @@ def _measure_scene(folder, labelled, std):
         rows["ramps"].append({"id": t["id"], "kind": t["kind"], "true_slope": t["running_slope_pct"],
                               "slope": m["running_slope_pct"] if m else None, "found": m is not None})
     return rows, {k: len(v) for k, v in layers.items()}
+
+
+def _walk_surfaces(sidewalks):
+    """The true walk surfaces to compare: each sidewalk with a footprint, except that a
+    plaza and the street sidewalk on its side are one: the generator's plaza continues the
+    sidewalk's surface at its level, with no edge between them that points could show, so
+    their widths add up (the plaza runs the whole street). The plaza's upper terrace has
+    no outline in the truth and is left out."""
+    out = []
+    plazas = {t["side"]: t for t in sidewalks if t.get("what") == "plaza" and "footprint" in t}
+    for t in sidewalks:
+        if "footprint" not in t or t.get("what") == "plaza":
+            continue
+        fp = shapely.Polygon(t["footprint"])
+        p = plazas.get(t["side"]) if "what" not in t else None
+        if p is None:
+            out.append(dict(t, footprint=fp))
+        else:
+            out.append(dict(t, what="sidewalk+plaza", footprint=fp.union(shapely.Polygon(p["footprint"])).buffer(0.01),
+                            min_width_m=t["min_width_m"] + p["min_width_m"], id=f"{t['id']}+{p['id']}"))
+    return out
 
 
 def _mae(pairs):

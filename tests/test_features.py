@@ -368,6 +368,43 @@ def test_sidewalk_bounding_wall_takes_no_width(narrowing):
     assert within(w["min_width_m"], NARROW_W if narrowing else WALK_W, 0.05), w["min_width_m"]
 
 
+def test_sidewalk_hidden_behind_a_parked_car_and_under_a_crown():
+    """The scanner on the road sees neither the sidewalk behind a car parked at the curb
+    nor the ground under a low tree crown: both are bridged, and the sidewalk keeps its
+    3 m, where the old closing of the sidewalk alone left a notch 1.8 m deep."""
+    rng = np.random.default_rng(14)
+    zw = lambda x, y: 0.12 + 0.01 * y  # noqa: E731
+    car_x, car_y, shadow_y = (4.0, 8.5), (-1.9, -0.15), 1.8
+    crown_x, crown_y = (9.0, 11.0), (0.6, 2.6)
+    road = horizontal(rng, 0.0, WALK_LEN, -3.0, 0.0, lambda x, y: 0 * x)
+    under_car = (road[:, 0] > car_x[0]) & (road[:, 0] < car_x[1]) & (road[:, 1] > car_y[0])
+    walk = horizontal(rng, 0.0, WALK_LEN, 0.0, WALK_W, zw)
+    hidden = (((walk[:, 0] > car_x[0] + 0.5) & (walk[:, 0] < car_x[1] - 0.5) & (walk[:, 1] < shadow_y))
+              | ((walk[:, 0] > crown_x[0]) & (walk[:, 0] < crown_x[1]) & (walk[:, 1] > crown_y[0])
+                 & (walk[:, 1] < crown_y[1])))
+    parts = [
+        (road[~under_car], C.ROAD),
+        (face_v(rng, 0.0, 0.0, WALK_LEN, lambda x: 0 * x, lambda x: 0 * x + 0.12), C.CURB),
+        (face_v(rng, WALK_W, 0.0, WALK_LEN, lambda x: 0 * x + zw(0, WALK_W), lambda x: 0 * x + 2.5), C.OTHER),
+        (walk[~hidden], C.SIDEWALK),
+        # the car: its side toward the scanner, its ends and its roof, 0.3-1.5 m up
+        (face_v(rng, car_y[0], *car_x, lambda x: 0 * x + 0.3, lambda x: 0 * x + 1.5), C.OTHER),
+        (horizontal(rng, *car_x, *car_y, lambda x, y: 0 * x + 1.5), C.OTHER),
+        # the crown: a wavy slab 2.4-2.8 m above the walk (above the 2.2 m headroom)
+        (horizontal(rng, *crown_x, *crown_y, lambda x, y: 2.75 + 0.2 * np.sin(3 * x) * np.cos(2 * y)), C.OTHER),
+    ]
+    for x in car_x:
+        parts.append((face_u(rng, x, car_y[0], car_y[1], lambda y: 0 * y + 0.3, lambda y: 0 * y + 1.5), C.OTHER))
+    xyz = np.concatenate([p for p, _ in parts])
+    cls = np.concatenate([np.full(len(p), c, dtype=np.uint8) for p, c in parts])
+    walks = extract_features(xyz, cls, "iso21542")["sidewalks"]
+    assert len(walks) == 1, [(w["area_m2"], w["surface_min_width_m"]) for w in walks]
+    w = walks[0]
+    assert within(w["surface_min_width_m"], WALK_W, 0.10), w["surface_min_width_m"]
+    assert within(w["min_width_m"], WALK_W, 0.10), w["min_width_m"]
+    assert w["unobserved_pct"] > 5.0, w["unobserved_pct"]
+
+
 # ---------------------------------------------------------------- 4. ramps
 
 RAMP_SLOPE, RAMP_LEN, RAMP_W = 0.08, 6.0, 1.5

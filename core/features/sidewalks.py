@@ -18,7 +18,8 @@ from .raster import Grid, fill_gaps, parts, polygonize
 __all__ = ["extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
 
-def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, window_m=0.5):
+def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, window_m=0.5, observed=None,
+                    observed_min=0.6):
     """Narrowest clear width (m) of *mask* across its direction of travel, and where.
 
     Parameters
@@ -37,6 +38,10 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     window_m : float
         The width of each cross section is the median over this length, so one missing
         row of samples does not count as a narrowing.
+    observed : ndarray (H, W) bool, optional
+        Cells where the walk itself was seen (not bridged over a scan shadow). A section
+        whose run is less than *observed_min* seen is not measured (unless no section is):
+        a sidewalk hidden behind parked cars is not measured across its shadows.
 
     Returns
     -------
@@ -78,10 +83,17 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
             ok = np.zeros(len(first), bool)
             ok[inside] = known[pos[inside, 0], pos[inside, 1]]
             ends_ok &= ok
-        real = np.zeros(n_sl, bool)
-        real[run_slice[is_best & ends_ok]] = True
     else:
-        real = np.ones(n_sl, bool)
+        ends_ok = np.ones(len(first), bool)
+    ends_known = ends_ok.copy()
+    if observed is not None:
+        seen = observed[pts[order, 0].astype(np.int64), pts[order, 1].astype(np.int64)].astype(np.int64)
+        ends_ok &= np.add.reduceat(seen, first) >= observed_min * (last - first + 1)
+    real = np.zeros(n_sl, bool)
+    real[run_slice[is_best & ends_ok]] = True
+    if not real.any() and observed is not None and edge_known is not None:
+        # none seen enough: the sections that end against something seen
+        real[run_slice[is_best & ends_known]] = True
     margin = int(np.ceil(end_margin_m / (2 * cell_m)))
     win = max(1, int(round(window_m / (2 * cell_m))))
     measured = np.arange(n_sl)[margin:n_sl - margin] if n_sl > 2 * margin + win else np.arange(n_sl)
@@ -143,7 +155,7 @@ def sidewalk_issues(rec, standard):
 
 
 def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5, level_step_m=0.05,
-                      min_area_m2=2.0):
+                      min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0):
     """Sidewalk polygons of a classified cloud.
 
     Parameters
@@ -165,6 +177,19 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         (m; a 2 % cross slope changes 1 mm per cell, a terrace edge 10 cm or more).
     min_area_m2 : float
         Smaller parts are not sidewalks.
+    obstacle_max_m : float
+        Other points up to this height above the walk level are obstacles and edges (m;
+        the clear headroom of a footway, 2.2 m in ISO 21542 and the ADA's 80 in); above
+        it they are crowns, awnings, balconies that a pedestrian walks under.
+    ground_band_m : float
+        Other points up to this height above the walk level stand on the ground there
+        (m): walls, kerbs, trunks, posts, a bench's legs. They bound the walk and make the
+        ground beside them observed; what only shows higher up (a crown, an awning) does
+        not, and the ground under it is bridged like a scan shadow.
+    hole_max_m2 : float
+        ``surface_min_width_m`` ignores holes in the walk up to this area (m²): a trunk, a
+        post, a bench, a bin; a building's projection wrapped by bridged shadows is larger
+        and narrows the surface.
 
     Returns
     -------
@@ -177,24 +202,36 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     grid = Grid(xyz[walk, :2], cell_m, pad=int(np.ceil(gap_m / cell_m)) + 2)
     occ = grid.occupancy(xyz[walk, :2])
     surface = fill_gaps(occ, gap_m / cell_m)
-    # where anything but sidewalk was seen (the sidewalk's own cells are in the surface)
-    other_seen = grid.occupancy(xyz[~walk, :2])
-    observed = other_seen | surface
-    observed = fill_gaps(observed, gap_m / cell_m)
-    shadow = fill_gaps(surface, shadow_m / cell_m) & ~observed
-    surface |= shadow
-    # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
+    # the walk level everywhere (the nearest sidewalk cell's where none was seen)
     level = grid.median(xyz[walk, :2], xyz[walk, 2])
     known = np.isfinite(level)
     _, (ni, nj) = ndimage.distance_transform_edt(~known, return_indices=True)
     level = level[ni, nj]
+    # what else was seen, by its height above the walk level: standing on the ground
+    # (walls, kerbs, trunks, posts, the road) bounds the walk and makes the ground there
+    # observed; a tree crown, an awning or a car's body over the walk does neither
+    rest = np.flatnonzero(~walk)
+    rij = grid.index(xyz[rest, :2])
+    above = xyz[rest, 2] - level[rij[:, 0], rij[:, 1]]
+    other_seen = grid.occupancy(xyz[rest[above < ground_band_m], :2])
+    seen_any = grid.occupancy(xyz[rest[above < obstacle_max_m], :2])
+    # the road and the curb, with the road under the cars parked on it
+    road_area = fill_gaps(grid.occupancy(xyz[np.isin(cls, (C.ROAD, C.CURB)), :2]), 1.5 / cell_m)
+    observed = fill_gaps(other_seen | surface, gap_m / cell_m)
+    # a shadow is bridged between the sidewalk and what was seen beside it (a car parked
+    # at the curb hides the sidewalk behind it up to the curb line; the car and the road
+    # bound the hole on the other side), never onto the road
+    shadow = fill_gaps(surface | road_area, shadow_m / cell_m) & ~observed & ~road_area
+    seen_walk = surface.copy()
+    surface |= shadow
+    # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
     oth = np.flatnonzero(cls == C.OTHER)
     ij = grid.index(xyz[oth, :2])
     inside = (ij[:, 0] > 0) & (ij[:, 1] > 0) & (ij[:, 0] < grid.shape[0] - 1) & (ij[:, 1] < grid.shape[1] - 1)
     ij, oth = ij[inside], oth[inside]
     on = surface[ij[:, 0], ij[:, 1]]
     hgt = xyz[oth[on], 2] - level[ij[on, 0], ij[on, 1]]
-    stand = (hgt > 0.05) & (hgt < 2.2)
+    stand = (hgt > 0.05) & (hgt < obstacle_max_m)
     obstacle = np.zeros(grid.shape, bool)
     obstacle[ij[on][stand, 0], ij[on][stand, 1]] = True
     # close small gaps between an obstacle's cells (a bench's legs) without growing it:
@@ -203,6 +240,13 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     clear = surface & ~obstacle
     # the edges a width may end against: seen, not walkable
     seen_other = other_seen & ~surface
+    # things on or at the edge of the walk (not the road or the curb): what the surface
+    # width ignores when they are small
+    # flat ground of another class: cells whose other points all lie within 5 cm of the
+    # walk level (a tree pit, a grate; a wall's cells hold points higher up)
+    top = np.full(grid.shape, -np.inf)
+    np.maximum.at(top, (rij[:, 0], rij[:, 1]), above)
+    flat_other = np.isfinite(top) & (top < 0.05) & ~road_area & ~surface
     # one sidewalk per level: a terrace above the sidewalk is its own, even where they touch
     lab, n = grid_levels(level, level_step_m, mask=surface)
     lab += 1  # parts are numbered from 1, 0 outside
@@ -217,8 +261,21 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         length = (u.max() - u.min() + 1) * cell_m
         # a width ends against something seen: not walkable, an obstacle, or another level
         other_level = surface & ~part
-        width, where = min_clear_width(clear & part, cell_m, axis, seen_other | obstacle | other_level)
-        surface_width, _ = min_clear_width(ndimage.binary_fill_holes(part), cell_m, axis, seen_other | other_level)
+        width, where = min_clear_width(clear & part, cell_m, axis, seen_other | obstacle | other_level,
+                                       observed=seen_walk)
+        # the surface's own width ignores what stands on it: its holes up to hole_max_m2,
+        # and flat ground of another class at its edge (a tree pit or a grate against the
+        # curb, the trunk in it a hole then); not a building or another level
+        flat_here = flat_other & ndimage.binary_dilation(part, iterations=2)
+        base = part | flat_here
+        holes = ndimage.binary_fill_holes(base) & ~base
+        lab_h, n_h = ndimage.label(holes)
+        if n_h:
+            small = np.r_[False, ndimage.sum(holes, lab_h, np.arange(1, n_h + 1)) * cell_m ** 2 <= hole_max_m2]
+            base = base | small[lab_h]
+        whole = base & ~other_level
+        surface_width, _ = min_clear_width(whole, cell_m, axis, seen_other | other_level,
+                                                       observed=seen_walk | (whole & ~part))
         members = np.flatnonzero(walk)
         mij = grid.index(xyz[members, :2])
         members = members[part[mij[:, 0], mij[:, 1]]]
