@@ -250,28 +250,31 @@ def curb_height(x):
     return CURB_H - (CURB_H - LOW_H) * np.minimum(down, up)
 
 
-def curb_scene(seed):
+def curb_scene(seed, curb_h=CURB_H, low_h=LOW_H, dip_m=1.5):
     """Road (y < 0) with 2 % cross fall toward the curb at y = 0, a 3 m sidewalk (y > 0)
-    with 2 % cross slope; where the curb is lowered the sidewalk dips to it over 1.5 m
+    with 2 % cross slope; where the curb is lowered the sidewalk dips to it over *dip_m*
     (a curb ramp, labelled sidewalk); the curb face is labelled curb. Built in the world
     frame directly (x along the curb, y across it)."""
     rng = np.random.default_rng(seed)
 
+    def height(x):
+        return curb_h - (curb_h - low_h) * (CURB_H - curb_height(x)) / (CURB_H - LOW_H)
+
     def sidewalk_z(x, y):
-        dip = (CURB_H - curb_height(x)) * np.clip(1 - y / 1.5, 0, 1)
-        return CURB_H + 0.02 * y - dip
+        dip = (curb_h - height(x)) * np.clip(1 - y / dip_m, 0, 1)
+        return curb_h + 0.02 * y - dip
 
     road = horizontal(rng, 0.0, CURB_LEN, -3.0, 0.0, lambda x, y: 0.02 * (-y))
     walk = horizontal(rng, 0.0, CURB_LEN, 0.0, 3.0, sidewalk_z)
-    face = face_v(rng, 0.0, 0.0, CURB_LEN, lambda x: 0 * x, curb_height)
+    face = face_v(rng, 0.0, 0.0, CURB_LEN, lambda x: 0 * x, height)
     pts = np.concatenate([road, walk, face])
     cls = np.concatenate([np.full(len(road), C.ROAD), np.full(len(walk), C.SIDEWALK),
                           np.full(len(face), C.CURB)]).astype(np.uint8)
     return pts, cls
 
 
-def _curb_stretches(seed):
-    curbs = extract_features(*curb_scene(seed), "iso21542")["curbs"]
+def _curb_stretches(seed, **scene):
+    curbs = extract_features(*curb_scene(seed, **scene), "iso21542")["curbs"]
     summary = [(c["kerb"], c["length_m"], c["height_m"], tuple(round(v, 2) for v in c["geometry"].bounds))
                for c in curbs]
     low = [c for c in curbs if c["kerb"] in ("lowered", "flush")]
@@ -301,6 +304,30 @@ def test_curb_lowered_stretch(seed):
     # last: the raised height is the strictest check
     for c in raised:
         assert within(c["height_m"], CURB_H, 0.01), summary
+
+
+@pytest.mark.parametrize("seed", [5, 7, 9, 11])
+def test_curb_lowered_height_at_the_ramp_foot(seed):
+    """A low curb (4 cm, the benchmark's 'lowcurb' streets) lowered to 1 cm at the foot of
+    a short curb ramp (0.4 m at 7.5 %): the step is measured at the step, to 5 mm. A line
+    fitted to the 0.8 m behind the face, over the ramp's bend, reads about 2 cm."""
+    _, low, _, summary = _curb_stretches(seed, curb_h=0.04, low_h=0.01, dip_m=0.4)
+    assert len(low) == 1, summary
+    assert within(low[0]["height_m"], 0.01, 0.005), summary
+
+
+@pytest.mark.parametrize("curb_h, low_h, dip_m", [(CURB_H, LOW_H, 1.5), (0.04, 0.01, 0.4)])
+def test_curb_ramp_slope(curb_h, low_h, dip_m):
+    """The curb ramp behind the lowered stretch: its slope relative to the sidewalk's
+    2 % cross slope, to 1 percentage point, for a long dip (0.11 m over 1.5 m) and a
+    short one (3 cm over 0.4 m, where a line fitted to the sidewalk beyond 1.5 m and the
+    dip's low points read about half the slope)."""
+    ramps = [r for r in extract_features(*curb_scene(7, curb_h=curb_h, low_h=low_h, dip_m=dip_m), "iso21542")["ramps"]
+             if r["kind"] == "curb_ramp"]
+    assert len(ramps) == 1, [(r["running_slope_pct"], r["length_m"]) for r in ramps]
+    expected = 100 * (curb_h - low_h) / dip_m
+    assert within(ramps[0]["running_slope_pct"], expected, 1.0), (ramps[0]["running_slope_pct"], expected)
+    assert within(ramps[0]["length_m"], dip_m, 0.15), ramps[0]["length_m"]
 
 
 # ---------------------------------------------------------------- 3. sidewalk width

@@ -4,10 +4,10 @@ lowered curb, METHOD.md section 2), with slopes, run, rise and compliance.
 A ramp's direction of travel is the axis of its outline closest to the gradient of a plane
 fitted to its points; running slope = gradient along it, cross slope = across it. A curb
 ramp is found behind each lowered or flush curb stretch: cross sections of the sidewalk
-every 0.5 m; the sidewalk's own plane is fitted beyond the dip, the dip is what lies below
-it near the curb, and a line through it gives rise (at the curb) and run (where it meets the
-plane), so the slope is relative to the sidewalk as the standards measure it; run, rise and
-slope are the medians of the sections.
+every 0.5 m, each fitted with a hinge (the sidewalk's own level, and the dip below it from
+the curb to where the run ends), so the slope is relative to the sidewalk as the standards
+measure it; run, rise and slope are the medians of the sections where the dip has (nearly)
+its full depth (not the flares at the stretch's ends).
 """
 import math
 
@@ -103,6 +103,26 @@ def _ramps_between_levels(xyz, cls, standard, link_m, min_points, min_rise_m, ce
     return out
 
 
+def _hinge(d, z, runs):
+    """The best of the hinged profiles z = a + b d + c max(0, r - d) over the run ends r
+    in *runs* with 5 samples or more before them (least squares each; the least residual
+    wins): (r, c), or None with fewer than 10 samples. O(len(runs) P)."""
+    if len(d) < 10:
+        return None
+    best = None
+    for r in runs:
+        if np.count_nonzero(d < r) < 5:  # the dip needs samples of its own
+            continue
+        a = np.column_stack([np.ones_like(d), d, np.maximum(0.0, r - d)])
+        coef, res, rank, _ = np.linalg.lstsq(a, z, rcond=None)
+        if rank < 3:
+            continue
+        sse = float(res[0]) if len(res) else float(np.sum((a @ coef - z) ** 2))
+        if best is None or sse < best[0]:
+            best = (sse, float(r), float(-coef[2]))
+    return None if best is None else best[1:]
+
+
 def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
     walk = np.flatnonzero(np.isin(cls, (C.SIDEWALK, C.RAMP)))
     road = np.flatnonzero(cls == C.ROAD)
@@ -118,7 +138,7 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
         if len(line) < 2:
             continue
         stations, samples, tangent = resample_polyline(line, section_step_m)
-        runs, rises, crosses_z, ends = [], [], [], []
+        runs, rises, slopes, ends = [], [], [], []
         for c, t in zip(samples[:, :2], tangent):
             n = np.array([-t[1], t[0]])
             # the walk side is away from the road
@@ -134,30 +154,32 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
             if m.sum() < 10:
                 continue
             d, z = d[m], xyz[walk[nb][m], 2]
-            # the sidewalk's own plane: a line fitted to the far part of the section; the
-            # dip is what lies below it near the curb (a line through those residuals: its
-            # value at the curb is the rise, its zero the end of the run)
-            far = d > 0.6 * max_depth_m
-            if far.sum() < 5:
+            # the dip and the sidewalk's own level beyond it: a hinge, the level's line
+            # z = a + b d and the dip falling below it toward the curb at c per metre from
+            # where the run ends (_hinge); the rise is c times the run, the slope c: the
+            # dip's slope relative to the level, as the standards measure a curb ramp
+            # against the sidewalk's cross slope
+            ends_at = np.arange(0.15, max_depth_m - 0.3 + 1e-9, 0.05)
+            fit = _hinge(d, z, ends_at)
+            if fit is None:
                 continue
-            plane = np.polyfit(d[far], z[far], 1)
-            resid = z - np.polyval(plane, d)
-            dip = (resid < -0.01) & (d < 0.6 * max_depth_m)
-            if dip.sum() < 5:
-                continue
-            slope, offset = np.polyfit(d[dip], resid[dip], 1)
-            rise = -float(offset)
-            if rise < 0.02 or slope <= 0:
-                continue
-            run = rise / float(slope)
-            if run < 0.2 or run > max_depth_m:
+            run, slope = fit
+            rise = slope * run
+            # a break at the shortest run tried is a step at the curb (or noise), no ramp
+            if rise < 0.02 or slope <= 0 or run <= ends_at[0] + 1e-9:
                 continue
             runs.append(run)
             rises.append(rise)
+            slopes.append(slope)
             ends.append((c, n))
         if len(runs) < 2:
             continue
-        run, rise = float(np.median(runs)), float(np.median(rises))
+        # the ramp proper: the sections where the dip is (nearly) its full depth; at the
+        # stretch's ends the curb rises again over its flares and the dip is shallower
+        full = np.asarray(rises) >= 0.8 * np.percentile(rises, 75)  # one noisy section is not the depth
+        run = float(np.median(np.asarray(runs)[full]))
+        rise = float(np.median(np.asarray(rises)[full]))
+        slope = float(np.median(np.asarray(slopes)[full]))
         width = float(curb["length_m"])
         # outline: the strip behind the stretch, as deep as the run
         pts = np.array([c + n * s for c, n in ends for s in np.linspace(0, run, 6)])
@@ -167,7 +189,7 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
         along = np.arange(len(zs)) * section_step_m
         cross = 100 * abs(np.polyfit(along, zs, 1)[0]) if len(zs) >= 3 else 0.0
         n0 = ends[0][1]
-        rec = {"geometry": poly, "kind": "curb_ramp", "running_slope_pct": round(100 * rise / run, 2),
+        rec = {"geometry": poly, "kind": "curb_ramp", "running_slope_pct": round(100 * slope, 2),
                "cross_slope_pct": round(float(cross), 2), "length_m": round(run, 3), "width_m": round(width, 3),
                "rise_m": round(rise, 3), "ascent_azimuth_deg": round(math.degrees(math.atan2(n0[0], n0[1])) % 360, 1) % 360.0,
                "xy": samples[len(samples) // 2, :2], "curb_index": ci}

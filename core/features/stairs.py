@@ -1,13 +1,19 @@
 """Stairs: one polygon per staircase with its steps measured, and one per tread.
 
-A staircase is a connected set of tread and riser points (links <= ``link_m``). Its levels
-are the clusters of tread heights (gaps of more than half the lowest riser split them),
-with the ground just below its lowest tread and just above its highest one; riser
-heights are the differences of consecutive levels (METHOD.md section 2: the step count is
-the number of risers). Each riser's position and direction come from its own points (a
-line fitted in plan); a tread's depth is the distance between the risers before and after
-it, measured along the first one's normal, so an L-shaped stair's turn is a landing and
-not a long tread.
+A staircase is a connected set of tread and riser points (links <= ``link_m``). Each
+point's surface is checked first (:func:`_surface_kind`: a patch of a riser classified as
+tread, or the reverse, is counted as what it is). Its levels are the clusters of tread
+heights (gaps of more than half the lowest riser split them), without the rows of a riser
+seen as tread (:func:`_rows_to_risers`) and the "levels" halfway up a riser face; with the
+ground just in front of its lowest riser and behind its highest (:func:`_ground_beside`).
+
+Its riser faces are found from the plan normals of the riser points
+(:func:`_faces`: one direction for a straight flight, two for a turning stair). Between
+two consecutive levels stand as many risers as the faces show at distinct heights (a tread
+no scan line reached: :func:`_risers`); METHOD.md section 2: the step count is the number
+of risers. A tread's depth is the distance between the faces before and after it along
+their common normal; faces that turn bound a landing, not a long tread (:func:`_depths`).
+The width is the longest riser face or tread between two faces.
 """
 import math
 

@@ -570,14 +570,19 @@ def _setup_sides(st, rng, kind):
         H = st.side[s]["H"]
         h_low = float(rng.uniform(0.0, 0.02))
         slope = float(rng.uniform(0.06, 0.10))
-        dip = (H - h_low) / slope if H - h_low > 0.03 else 0.0
+        # the sidewalk comes down to the lowered curb over a curb ramp (a curb lowered under
+        # a sidewalk that stays up would leave its step behind the face)
+        dip = (H - h_low) / slope if H - h_low > 0.005 else 0.0
         st.side[s]["lowered"].append({"x0": xc - cw / 2, "x1": xc + cw / 2, "h": h_low, "flare": 1.0,
                                       "dip": min(dip, st.side[s]["width"] - 1.0), "purpose": "crossing"})
         st.reserve(s, xc - cw / 2 - 1.0, xc + cw / 2 + 1.0)
     if kind == "lowcurb":
         for s in (1, -1):
             x0 = float(rng.uniform(0.6, 0.75) * st.L)
-            st.side[s]["lowered"].append({"x0": x0, "x1": x0 + 3.0, "h": 0.0, "flare": 0.5, "dip": 0.0,
+            # a driveway: the sidewalk ramps down to road level at 8 % (no random draw, so the
+            # rest of the scene is as before)
+            st.side[s]["lowered"].append({"x0": x0, "x1": x0 + 3.0, "h": 0.0, "flare": 0.5,
+                                          "dip": min(st.side[s]["H"] / 0.08, st.side[s]["width"] - 1.0),
                                           "purpose": "flush"})
             st.reserve(s, x0 - 0.5, x0 + 3.5)
     return xc, cw
