@@ -501,11 +501,10 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         if faces:
             # the treads between the lowest and the highest face, as long as the faces
             # (a face's ends are often hidden, a tread's seen from above)
-            along = np.array([-ascent[1], ascent[0]])
             zf = [f["z_mid"] for f in faces]
             for li, zl in enumerate(levels):
                 if min(zf) < zl < max(zf):
-                    q = t_pts[(lv == li) & (np.abs(t_pts[:, 2] - zl) < 0.03), :2] @ along
+                    q = t_pts[(lv == li) & (np.abs(t_pts[:, 2] - zl) < 0.03), :2] @ perp
                     if len(q) >= 20:
                         lengths.append(float(np.percentile(q, 98) - np.percentile(q, 2)) / 0.96)
         widths = [min(max(lengths), extent)] if lengths else [extent]
