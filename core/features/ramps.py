@@ -106,7 +106,7 @@ def _ramps_between_levels(xyz, cls, standard, link_m, min_points, min_rise_m, ce
 def _hinge(d, z, runs):
     """The best of the hinged profiles z = a + b d + c max(0, r - d) over the run ends r
     in *runs* with 5 samples or more before them (least squares each; the least residual
-    wins): (r, c), or None with fewer than 10 samples. O(len(runs) P)."""
+    wins): (r, c, rms residual), or None with fewer than 10 samples. O(len(runs) P)."""
     if len(d) < 10:
         return None
     best = None
@@ -120,7 +120,7 @@ def _hinge(d, z, runs):
         sse = float(res[0]) if len(res) else float(np.sum((a @ coef - z) ** 2))
         if best is None or sse < best[0]:
             best = (sse, float(r), float(-coef[2]))
-    return None if best is None else best[1:]
+    return None if best is None else (best[1], best[2], float(np.sqrt(best[0] / len(d))))
 
 
 def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
@@ -163,10 +163,11 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
             fit = _hinge(d, z, ends_at)
             if fit is None:
                 continue
-            run, slope = fit
+            run, slope, rms = fit
             rise = slope * run
-            # a break at the shortest run tried is a step at the curb (or noise), no ramp
-            if rise < 0.02 or slope <= 0 or run <= ends_at[0] + 1e-9:
+            # a break at the shortest run tried is a step at the curb (or noise), no ramp;
+            # a dip no deeper than a few times the residual is the surface's roughness
+            if rise < max(0.02, 4.0 * rms) or slope <= 0 or run <= ends_at[0] + 1e-9:
                 continue
             runs.append(run)
             rises.append(rise)
@@ -181,9 +182,12 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
         rise = float(np.median(np.asarray(rises)[full]))
         slope = float(np.median(np.asarray(slopes)[full]))
         width = float(curb["length_m"])
-        # outline: the strip behind the stretch, as deep as the run
-        pts = np.array([c + n * s for c, n in ends for s in np.linspace(0, run, 6)])
-        poly = shapely.MultiPoint(pts).buffer(section_step_m / 2 + 0.05).simplify(0.05)
+        # outline: the strip behind the stretch, as deep as the run, on the walk side
+        probe = shapely.MultiPoint([c + n * 0.5 * run for c, n in ends])
+        sides = [curb["geometry"].buffer(s * run, single_sided=True, cap_style="flat") for s in (1.0, -1.0)]
+        poly = max(sides, key=lambda p: p.intersection(probe.buffer(0.05)).area).simplify(0.05)
+        if poly.is_empty or poly.geom_type != "Polygon":
+            continue
         # cross slope: the slope of the sidewalk's far level along the stretch
         zs = np.array(rises)
         along = np.arange(len(zs)) * section_step_m
