@@ -175,16 +175,18 @@ def test_l_shaped_stair(azimuth):
     assert angle_diff(s["ascent_azimuth_deg"], azimuth) <= 5.0, s["ascent_azimuth_deg"]
 
 
-def _stair_parts(rng, hidden_tread=None, mislabelled_band=None):
+def _stair_parts(rng, hidden_tread=(), mislabelled_band=None, hidden_riser=()):
     """The parts of stair_scene (u, v, z; not placed), optionally without the points of
-    one tread (hidden from the scanner) and with a band of every riser (z from its foot,
-    m) classified as tread."""
+    some treads and risers (hidden from the scanner) and with a band of every riser (z
+    from its foot, m) classified as tread."""
     top_z = N_STEPS * RISER
     run = (N_STEPS - 1) * TREAD
     parts = [(horizontal(rng, -2.0, 0.0, -1.0, STAIR_W + 1.0, lambda u, v: 0 * u), C.SIDEWALK),
              (horizontal(rng, run, run + 2.0, -1.0, STAIR_W + 1.0, lambda u, v: 0 * u + top_z), C.SIDEWALK)]
     for k in range(N_STEPS):
         p = vertical_rect(rng, k * TREAD, 0.0, STAIR_W, k * RISER, (k + 1) * RISER)
+        if k in hidden_riser:
+            continue
         if mislabelled_band is None:
             parts.append((p, C.RISER))
         else:
@@ -192,19 +194,23 @@ def _stair_parts(rng, hidden_tread=None, mislabelled_band=None):
             band = (rel >= mislabelled_band[0]) & (rel <= mislabelled_band[1])
             parts += [(p[~band], C.RISER), (p[band], C.TREAD)]
     for k in range(1, N_STEPS):
-        if k != hidden_tread:
+        if k not in hidden_tread:
             parts.append((horizontal(rng, (k - 1) * TREAD, k * TREAD, 0.0, STAIR_W,
                                      lambda u, v, z=k * RISER: 0 * u + z), C.TREAD))
     return parts
 
 
-def test_stair_with_a_tread_not_seen():
-    """A tread no scan line reached: its two risers still count, each its own height."""
-    xyz, cls = to_world(_stair_parts(np.random.default_rng(5), hidden_tread=3), 40.0)
-    s = extract_features(xyz, cls, "iso21542")["stairs"][0]
+@pytest.mark.parametrize("hidden_tread, hidden_riser", [((3,), ()), ((3, 4), (2,))])
+def test_stair_with_a_tread_not_seen(hidden_tread, hidden_riser):
+    """Treads no scan line reached (and a riser between them): the risers between the
+    levels seen still count, each its own height, and every tread keeps its depth (the
+    faces seen take their own places among the risers, the unseen one its own)."""
+    parts = _stair_parts(np.random.default_rng(5), hidden_tread=hidden_tread, hidden_riser=hidden_riser)
+    s = extract_features(*to_world(parts, 40.0), "iso21542")["stairs"][0]
     assert s["step_count"] == N_STEPS, s["riser_heights_m"]
     assert within(s["riser_max_m"], RISER, 0.01), s["riser_heights_m"]
     assert within(s["tread_depth_m"], TREAD, 0.01), s["tread_depths_m"]
+    assert within(s["tread_min_m"], TREAD, 0.02) and within(s["tread_max_m"], TREAD, 0.02), s["tread_depths_m"]
 
 
 @pytest.mark.parametrize("band", [(0.05, 0.11), (0.12, 0.16)])

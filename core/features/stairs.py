@@ -204,10 +204,16 @@ def _risers(all_levels, faces, group_gap_m):
                 # risers or more holds a tread no scan line reached
                 fit = int(round((hi - lo) / typical))
                 k = max(1, fit) if (hi - lo) >= 1.5 * typical else max(1, min(k, fit))
-            reps = reps if len(reps) == k else (sorted(reps, key=lambda f: -f["n"])[:k] if len(reps) > k else
-                                                reps + [None] * (k - len(reps)))
-            reps = sorted(reps, key=lambda f: math.inf if f is None else f["z_mid"])
-            for j, f in enumerate(reps):
+            if len(reps) > k:
+                reps = sorted(reps, key=lambda f: -f["n"])[:k]
+            # each face to the riser whose height band it is in (an unseen riser keeps
+            # its place: the depths either side of it are shared right)
+            slot_mid = lo + (np.arange(k) + 0.5) * (hi - lo) / k
+            slots = [None] * k
+            for f in sorted(reps, key=lambda f: f["z_mid"]):
+                free = [j for j in range(k) if slots[j] is None]
+                slots[min(free, key=lambda j: abs(slot_mid[j] - f["z_mid"]))] = f
+            for j, f in enumerate(slots):
                 risers.append({"height": (hi - lo) / k, "face": f, "top": hi if j == k - 1 else None})
         else:
             for f in reps:
