@@ -109,9 +109,6 @@ def _join_fragments(level, n_levels, grid, reach, max_cells, max_dz):
     """Join small levels (at most *max_cells* cells) of one height (medians within *max_dz*)
     whose cells come within *reach* cells: the pieces of one tread that cells without a
     level (faces, spread) split. Returns (level, n_levels), relabelled 0..n-1."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     ok = level >= 0
     cells = np.bincount(level[ok], minlength=n_levels)
     uniq, start, cnt, zs = group_sorted(level[ok], grid[ok])

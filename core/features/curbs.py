@@ -119,7 +119,7 @@ def _changepoint_height(d, z, face, search_m=0.12, road_m=0.8, walk_m=0.4, gap_m
 
 
 def _section_height(d, z, is_road, is_curb, face0, bin_m=0.05, rise_m=0.015, search_m=0.8, search_step_m=0.03,
-                    walk_fit_m=0.8, refine_below_m=0.03):
+                    refine_below_m=0.03):
     """Curb height of one cross section (d > 0 toward the road, m).
 
     The road's surface is a line fitted to road points 0.3-1.0 m out from the labelled
@@ -138,7 +138,7 @@ def _section_height(d, z, is_road, is_curb, face0, bin_m=0.05, rise_m=0.015, sea
     if step is not None and step[1] >= search_step_m:
         face = step[0]
         road_side = (d > face + 0.1) & (d < face + 0.8) & ~is_curb
-        walk_side = (d < face - 0.1) & (d > face - walk_fit_m) & ~is_curb
+        walk_side = (d < face - 0.1) & (d > face - 0.8) & ~is_curb
         bottom = _fit_at_zero(d[road_side] - face, z[road_side])
         top = _fit_at_zero(face - d[walk_side], z[walk_side])
         if np.isfinite(bottom) and np.isfinite(top):
@@ -166,7 +166,7 @@ def _section_height(d, z, is_road, is_curb, face0, bin_m=0.05, rise_m=0.015, sea
         while b > 0 and not (med[b - 1] <= 0.3 * rise_m):
             b -= 1
         face = edges[b]
-    behind = ~is_curb & (d < face - 0.05) & (d > face - walk_fit_m)
+    behind = ~is_curb & (d < face - 0.05) & (d > face - 0.8)
     top = _fit_at_zero(face - d[behind], z[behind])
     return _refine_low(d, z, face, top - (coef[0] + coef[1] * face), refine_below_m)
 

@@ -1,7 +1,6 @@
 """Profiles: two straight lines meeting at a break, fitted to (distance, height) samples.
 
-Used across a curb (the road and the sidewalk either side of the face) and behind a
-lowered curb (the curb ramp and the sidewalk's own level beyond it).
+Used across a curb: the road and the sidewalk either side of the face (curbs.py).
 """
 import numpy as np
 

@@ -209,28 +209,26 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     level = level[ni, nj]
     # what else was seen, by its height above the walk level: standing on the ground
     # (walls, kerbs, trunks, posts, the road) bounds the walk and makes the ground there
-    # observed; a tree crown, an awning or a car's body over the walk does neither
+    # observed; what shows only higher up (a tree crown, an awning) does neither
     rest = np.flatnonzero(~walk)
     rij = grid.index(xyz[rest, :2])
     above = xyz[rest, 2] - level[rij[:, 0], rij[:, 1]]
     other_seen = grid.occupancy(xyz[rest[above < ground_band_m], :2])
-    seen_any = grid.occupancy(xyz[rest[above < obstacle_max_m], :2])
     # the road and the curb, with the road under the cars parked on it
     road_area = fill_gaps(grid.occupancy(xyz[np.isin(cls, (C.ROAD, C.CURB)), :2]), 1.5 / cell_m)
     observed = fill_gaps(other_seen | surface, gap_m / cell_m)
-    # a shadow is bridged between the sidewalk and what was seen beside it (a car parked
-    # at the curb hides the sidewalk behind it up to the curb line; the car and the road
-    # bound the hole on the other side), never onto the road
+    # a shadow is bridged between the sidewalk and the road (a car parked at the curb
+    # hides the sidewalk behind it up to the curb line), never onto the road
     shadow = fill_gaps(surface | road_area, shadow_m / cell_m) & ~observed & ~road_area
     seen_walk = surface.copy()
     surface |= shadow
     # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
-    oth = np.flatnonzero(cls == C.OTHER)
-    ij = grid.index(xyz[oth, :2])
+    is_other = cls[rest] == C.OTHER
+    ij, hgt = rij[is_other], above[is_other]
     inside = (ij[:, 0] > 0) & (ij[:, 1] > 0) & (ij[:, 0] < grid.shape[0] - 1) & (ij[:, 1] < grid.shape[1] - 1)
-    ij, oth = ij[inside], oth[inside]
+    ij, hgt = ij[inside], hgt[inside]
     on = surface[ij[:, 0], ij[:, 1]]
-    hgt = xyz[oth[on], 2] - level[ij[on, 0], ij[on, 1]]
+    hgt = hgt[on]
     stand = (hgt > 0.05) & (hgt < obstacle_max_m)
     obstacle = np.zeros(grid.shape, bool)
     obstacle[ij[on][stand, 0], ij[on][stand, 1]] = True
@@ -240,8 +238,6 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     clear = surface & ~obstacle
     # the edges a width may end against: seen, not walkable
     seen_other = other_seen & ~surface
-    # things on or at the edge of the walk (not the road or the curb): what the surface
-    # width ignores when they are small
     # flat ground of another class: cells whose other points all lie within 5 cm of the
     # walk level (a tree pit, a grate; a wall's cells hold points higher up)
     top = np.full(grid.shape, -np.inf)
@@ -275,7 +271,7 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
             base = base | small[lab_h]
         whole = base & ~other_level
         surface_width, _ = min_clear_width(whole, cell_m, axis, seen_other | other_level,
-                                                       observed=seen_walk | (whole & ~part))
+                                           observed=seen_walk | (whole & ~part))
         members = np.flatnonzero(walk)
         mij = grid.index(xyz[members, :2])
         members = members[part[mij[:, 0], mij[:, 1]]]

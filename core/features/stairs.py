@@ -50,6 +50,21 @@ def _direction(xy):
     return vec[:, 0], c
 
 
+def _local_pca(pts, k, radius_m):
+    """Eigenvalues (N, D) ascending, eigenvectors (N, D, D) and neighbour counts (N,) of
+    each point's neighbourhood: its nearest points (at most *k*, within *radius_m*, itself
+    included) in the D dimensions of *pts*. O(N k log N)."""
+    k = min(k, len(pts))
+    dist, idx = cKDTree(pts).query(pts, k=k, distance_upper_bound=radius_m)
+    ok = np.isfinite(dist)
+    count = ok.sum(axis=1)
+    nb = pts[np.where(ok, idx, 0)]
+    mean = (nb * ok[..., None]).sum(axis=1) / count[:, None]
+    nb = (nb - mean[:, None, :]) * ok[..., None]
+    w, vec = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb) / count[:, None, None])
+    return w, vec, count
+
+
 def _plan_normals(xy, k=12, radius_m=0.15):
     """Each point's normal in plan: the direction of least spread of its nearest
     neighbours in plan (at most *k*, within *radius_m*: well under a tread, so the faces of
@@ -59,16 +74,7 @@ def _plan_normals(xy, k=12, radius_m=0.15):
 
     xy : ndarray (N, 2). Returns normals (N, 2), linearity (N,). O(N k log N).
     """
-    k = min(k, len(xy))
-    dist, idx = cKDTree(xy).query(xy, k=k, distance_upper_bound=radius_m)
-    ok = np.isfinite(dist)
-    idx = np.where(ok, idx, 0)
-    w_nb = ok.astype(float)
-    count = w_nb.sum(axis=1)
-    nb = xy[idx]
-    mean = (nb * w_nb[..., None]).sum(axis=1) / count[:, None]
-    nb = (nb - mean[:, None, :]) * w_nb[..., None]
-    w, vec = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb) / count[:, None, None])
+    w, vec, count = _local_pca(xy, k, radius_m)
     linear = np.where(count >= 3, 1.0 - w[:, 0] / np.maximum(w[:, 1], 1e-12), 0.0)
     return vec[:, :, 0], linear
 
@@ -285,6 +291,12 @@ def stair_issues(rec, standard):
     return [f[0] for f in stair_failures(rec, standard)]
 
 
+def _inside_face(z, faces, margin_m=0.025):
+    """Whether height *z* lies halfway up one of *faces* (more than *margin_m* inside its
+    extent): a level lies at a face's foot or top, never there."""
+    return any(f["z_lo"] + margin_m < z < f["z_hi"] - margin_m for f in faces)
+
+
 def _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_gap_m, reach_m=0.35):
     """The ground levels just below a stair's lowest tread and just above its highest
     (None where not seen).
@@ -314,17 +326,13 @@ def _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_
         keep = (dist > 0) & (np.abs(along) < 0.5 * face["length"])
         return xyz[g[keep], 2], dist[keep]
 
-    def free(z):
-        # a level lies at a face's foot or top, never halfway up it
-        return not any(f["z_lo"] + 0.025 < z < f["z_hi"] - 0.025 for f in faces)
-
     def level(z, dist, lo, hi, highest):
         sel = (z > lo) & (z < hi)
         z, dist = z[sel], (None if dist is None else dist[sel])
         groups = [g for g in _split_1d(z, level_gap_m) if len(g) >= 5]
         for g in (groups[::-1] if highest else groups):
             zl = float(np.median(z[g]))
-            if not free(zl):
+            if _inside_face(zl, faces):
                 continue
             if dist is not None and np.ptp(dist[g]) > 0.05:
                 # the ground's height at the face: a sloping sidewalk meets it lower or higher
@@ -352,14 +360,7 @@ def _surface_kind(pts, k=10, radius_m=0.08):
 
     pts : ndarray (N, 3). Returns ndarray (N,) of int8. O(N k log N).
     """
-    k = min(k, len(pts))
-    dist, idx = cKDTree(pts).query(pts, k=k, distance_upper_bound=radius_m)
-    ok = np.isfinite(dist)
-    count = ok.sum(axis=1)
-    nb = pts[np.where(ok, idx, 0)]
-    mean = (nb * ok[..., None]).sum(axis=1) / count[:, None]
-    nb = (nb - mean[:, None, :]) * ok[..., None]
-    w, vec = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb) / count[:, None, None])
+    w, vec, count = _local_pca(pts, k, radius_m)
     nz = np.abs(vec[:, 2, 0])
     planar = w[:, 0] < 0.1 * w[:, 1]
     out = np.zeros(len(pts), dtype=np.int8)
@@ -475,7 +476,7 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         faces = _faces(r_pts, t_pts, ascent, face_gap_m)
         # a tread level lies at a face's top or foot, never halfway up it: a "level" inside
         # a face is riser points taken for tread (the top row of a riser seen from below)
-        inside = [lz for lz in levels if any(f["z_lo"] + 0.025 < lz < f["z_hi"] - 0.025 for f in faces)]
+        inside = [lz for lz in levels if _inside_face(lz, faces)]
         if inside and len(inside) < len(levels):
             levels = [lz for lz in levels if lz not in inside]
             lv = np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
