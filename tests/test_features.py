@@ -438,6 +438,52 @@ def test_sidewalk_hidden_behind_a_parked_car_and_under_a_crown():
     assert w["unobserved_pct"] > 5.0, w["unobserved_pct"]
 
 
+def test_sidewalk_behind_a_row_of_cars_on_the_curb_and_a_bench_by_the_wall():
+    """A row of cars parked half on the curb hides the curb and 1.8 m of the 3 m sidewalk
+    behind each; the curb shows only in the 1 m gaps between them. A bench stands 0.5 m
+    from the facade with the ground behind it unseen, and a tree pit's grate holds a few
+    stray sidewalk points 6 cm up. The surface is still 3 m wide (the walk runs to its curb
+    line, the bench is small and stands on it, the grate is no other level); the old code
+    measured about 1.2 m behind the cars."""
+    rng = np.random.default_rng(15)
+    length = 30.0
+    zw = lambda x, y: 0.12 + 0.01 * y  # noqa: E731
+    cars = [(1.5 + k * 5.4, 1.5 + k * 5.4 + 4.4) for k in range(5)]
+    car_y, shadow_y = (-1.5, 0.4), 1.8
+    road = horizontal(rng, 0.0, length, -3.0, 0.0, lambda x, y: 0 * x)
+    walk = horizontal(rng, 0.0, length, 0.0, WALK_W, zw)
+    curb = face_v(rng, 0.0, 0.0, length, lambda x: 0 * x, lambda x: 0 * x + 0.12)
+    under = lambda p, y0, y1: np.any([(p[:, 0] > a) & (p[:, 0] < b) & (p[:, 1] > y0) & (p[:, 1] < y1)  # noqa: E731
+                                      for a, b in cars], axis=0)
+    bench_x, bench_y = (12.0, 13.6), (WALK_W - 0.55, WALK_W - 0.45)
+    behind_bench = (walk[:, 0] > bench_x[0]) & (walk[:, 0] < bench_x[1]) & (walk[:, 1] > bench_y[0] - 0.05)
+    parts = [
+        (road[~under(road, car_y[0], 0.1)], C.ROAD),
+        (curb[~under(curb, -1.0, 1.0)], C.CURB),
+        (face_v(rng, WALK_W, 0.0, length, lambda x: 0 * x + zw(0, WALK_W), lambda x: 0 * x + 2.5), C.OTHER),
+        (walk[~under(walk, -1.0, shadow_y) & ~behind_bench], C.SIDEWALK),
+        # the bench's seat and back, 0.45-0.9 m up
+        (face_v(rng, bench_y[0], *bench_x, lambda x: 0 * x + zw(0, bench_y[0]) + 0.45,
+                lambda x: 0 * x + zw(0, bench_y[0]) + 0.9), C.OTHER),
+        # stray points of a grate 6 cm above the walk
+        (np.column_stack([rng.uniform(20.0, 20.2, 6), rng.uniform(2.0, 2.2, 6), np.full(6, zw(0, 2.1) + 0.06)]), C.SIDEWALK),
+    ]
+    for a, b in cars:  # each car's side toward the scanner and its roof, 0.3-1.5 m up
+        parts.append((face_v(rng, car_y[0], a, b, lambda x: 0 * x + 0.3, lambda x: 0 * x + 1.5), C.OTHER))
+        parts.append((horizontal(rng, a, b, *car_y, lambda x, y: 0 * x + 1.5), C.OTHER))
+    xyz = np.concatenate([p for p, _ in parts])
+    cls = np.concatenate([np.full(len(p), c, dtype=np.uint8) for p, c in parts])
+    walks = extract_features(xyz, cls, "iso21542")["sidewalks"]
+    assert len(walks) == 1, [(w["area_m2"], w["surface_min_width_m"]) for w in walks]
+    w = walks[0]
+    assert within(w["surface_min_width_m"], WALK_W, 0.10), w["surface_min_width_m"]
+    # its outline too: the cells along both edges count whole (0.2 m of width at most)
+    assert within(w["area_m2"], WALK_W * length, 0.2 * length), w["area_m2"]
+    assert w["unobserved_pct"] > 15.0, w["unobserved_pct"]
+    # the bench narrows the clear width: its seat stands 0.45 m from the wall
+    assert within(w["min_width_m"], bench_y[0], 0.10), w["min_width_m"]
+
+
 # ---------------------------------------------------------------- 4. ramps
 
 RAMP_SLOPE, RAMP_LEN, RAMP_W = 0.08, 6.0, 1.5

@@ -68,6 +68,29 @@ def test_objects_are_consistent_with_the_geometry():
         assert curb["lowered"] and curb["lowered"][0]["height_m"] <= 0.02
 
 
+def test_sidewalk_min_width_counts_what_stands_on_it():
+    """A stair standing out of the facade (protruding entrance steps, an L-stair's flight
+    along the facade) narrows the street-level sidewalk: its recorded ``min_width_m`` is no
+    more than the distance from the curb line to the nearest stair point on it."""
+    scene = generate_scene("street", seed=2, length_m=60, scanner=ScannerConfig(angular_step_deg=1.0))
+    stair_ids = [st["id"] for st in scene.objects["stairs"]]
+    on_stairs = np.isin(scene.object_id, stair_ids) & np.isin(scene.truth, (C.TREAD, C.RISER))
+    checked = 0
+    for sw in scene.objects["sidewalks"]:
+        if "what" in sw:
+            continue
+        fp = np.asarray(sw["footprint"])  # corners (0, 0), (L, 0), (L, W), (0, W) along the curb
+        along = (fp[1] - fp[0]) / np.linalg.norm(fp[1] - fp[0])
+        across = (fp[3] - fp[0]) / np.linalg.norm(fp[3] - fp[0])
+        rel = scene.xyz[on_stairs, :2] - fp[0]
+        u, v = rel @ along, rel @ across
+        inside = (u > 0) & (u < np.linalg.norm(fp[1] - fp[0])) & (v > 0.05) & (v < sw["width_m"] - 0.05)
+        if inside.any():
+            checked += 1
+            assert sw["min_width_m"] <= v[inside].min() + 0.02, (sw["id"], sw["min_width_m"], v[inside].min())
+    assert checked, "no stair stands on a sidewalk in this scene: choose another seed"
+
+
 def test_low_curbs_and_density_falls_with_range():
     scene = generate_scene("lowcurb", seed=1, length_m=40, scanner=ScannerConfig(angular_step_deg=1.0))
     assert all(0.03 <= c["height_m"] <= 0.05 for c in scene.objects["curbs"])

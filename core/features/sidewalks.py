@@ -12,14 +12,14 @@ import numpy as np
 from scipy import ndimage
 
 from .. import classes as C
-from ..geometry import grid_levels
+from ..geometry import grid_levels, group_median
 from .raster import Grid, fill_gaps, parts, polygonize
 
-__all__ = ["extract_sidewalks", "min_clear_width", "sidewalk_issues"]
+__all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
 
 def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, window_m=0.5, observed=None,
-                    observed_min=0.6):
+                    observed_min=0.6, edge_gap_m=0.0):
     """Narrowest clear width (m) of *mask* across its direction of travel, and where.
 
     Parameters
@@ -42,6 +42,10 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
         Cells where the walk itself was seen (not bridged over a scan shadow). A section
         whose run is less than *observed_min* seen is not measured (unless no section is):
         a sidewalk hidden behind parked cars is not measured across its shadows.
+    edge_gap_m : float
+        A run that stops this close (m) short of an *edge_known* cell is carried on to
+        it: the last scan row on a walk stops short of the wall or the curb that bounds it
+        by up to a row's spacing.
 
     Returns
     -------
@@ -73,9 +77,28 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     is_best = run_len >= width[run_slice] - 1e-9
     best_run[run_slice[is_best]] = np.flatnonzero(is_best)
     if edge_known is not None:
+        u_mid = u.min() + 2.0 * run_slice + 1.0
+        reach = int(np.floor(edge_gap_m / cell_m))
+        if reach > 0:
+            # the cells between a run's end and an edge just beyond it belong to the run
+            extra = np.zeros(len(first))
+            for end, sign in ((sv[first], -1.0), (sv[last], 1.0)):
+                k = np.arange(1, reach + 1)
+                vv = end[:, None] + sign * k[None, :]
+                pos = np.rint(u_mid[:, None, None] * axis + vv[:, :, None] * perp).astype(np.int64)
+                inside = ((pos >= 0) & (pos < np.array(mask.shape))).all(axis=2)
+                hit = np.zeros(vv.shape, bool)
+                hit[inside] = edge_known[pos[inside][:, 0], pos[inside][:, 1]]
+                at = np.where(hit.any(axis=1), hit.argmax(axis=1), 0)  # cells before the edge
+                extra += at
+            run_len = run_len + extra
+            width[:] = 0.0
+            np.maximum.at(width, run_slice, run_len)
+            is_best = run_len >= width[run_slice] - 1e-9
+            best_run[:] = -1
+            best_run[run_slice[is_best]] = np.flatnonzero(is_best)
         # a run's ends are real edges when observed non-walkable cells lie just beyond them
         known = ndimage.binary_dilation(edge_known, iterations=2)
-        u_mid = u.min() + 2.0 * sv[first] * 0 + 2.0 * run_slice + 1.0
         ends_ok = np.ones(len(first), bool)
         for vv in (sv[first] - 1.5, sv[last] + 1.5):
             pos = np.rint(u_mid[:, None] * axis[None, :] + vv[:, None] * perp[None, :]).astype(np.int64)
@@ -119,6 +142,132 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     return w * cell_m, (float(where[0]), float(where[1]))
 
 
+def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12.0, outlier_m=0.3):
+    """The cells between a walk and the curb line along it: what a parked car hides.
+
+    A sidewalk's surface runs to its curb. Behind a car parked at (or on) the curb, the
+    scanner sees neither, but the curb shows between the cars: its line is interpolated
+    along the walk, and every cross section is extended from the walk's last cell on that
+    side to the line.
+
+    Parameters
+    ----------
+    part : ndarray (H, W) bool
+        One walk (its cells).
+    curb : ndarray (H, W) bool
+        Cells holding curb points.
+    axis : ndarray (2,)
+        Unit direction of travel in cell-index space (i, j).
+    near_m : float
+        Curb cells this close to the walk are its curb (m).
+    min_cover : float
+        A side has a curb when it shows along at least this share of the walk's cross
+        sections (a crossing's corner does not make a curb line).
+    max_gap_m : float
+        The line is interpolated over gaps up to this long (m; a row of two parked cars),
+        and carried 1 m beyond its ends.
+    outlier_m : float
+        Curb cells this far off the line's running median are not on it (m; a curb
+        turning a corner).
+
+    Returns
+    -------
+    ndarray (H, W) bool: the cells between the walk and its curb line (not the walk's).
+
+    Cross sections are 2 cells thick, as in :func:`min_clear_width`. O(C) in the cells of
+    the walk's bounding box.
+    """
+    out = np.zeros(part.shape, bool)
+    ii, jj = np.nonzero(part)
+    if len(ii) < 4 or not curb.any():
+        return out
+    reach = int(np.ceil(near_m / cell_m)) + 2
+    lo = np.maximum([ii.min() - reach, jj.min() - reach], 0)
+    hi = np.minimum([ii.max() + reach + 1, jj.max() + reach + 1], part.shape)
+    box = (slice(lo[0], hi[0]), slice(lo[1], hi[1]))
+    p, c = part[box], curb[box]
+    near = ndimage.distance_transform_edt(~p) <= near_m / cell_m
+    perp = np.array([-axis[1], axis[0]])
+    gi, gj = np.mgrid[0:p.shape[0], 0:p.shape[1]]
+    u, v = gi * axis[0] + gj * axis[1], gi * perp[0] + gj * perp[1]
+    u0 = u[p].min()
+    sec = np.floor((u - u0) / 2.0).astype(np.int64)
+    n = int(sec[p].max()) + 1
+    in_range = (sec >= 0) & (sec < n)
+    has = np.bincount(sec[p], minlength=n) > 0
+    centre = np.full(n, np.nan)
+    keys, med = group_median(sec[p], v[p])
+    centre[keys] = med
+    ks = np.arange(n)
+    centre = np.interp(ks, ks[has], centre[has])
+    max_gap = max_gap_m / (2 * cell_m)
+    for side in (1.0, -1.0):
+        cm = c & near & in_range
+        cm &= (v - centre[np.clip(sec, 0, n - 1)]) * side > 0
+        if not cm.any():
+            continue
+        keys, line = group_median(sec[cm], v[cm])
+        if len(keys) < min_cover * has.sum():
+            continue
+        # a running median over 5 m drops cells off the line (a corner's return)
+        run = ndimage.median_filter(line, size=max(3, int(2.5 / cell_m) | 1), mode="nearest")
+        ok = np.abs(line - run) <= outlier_m / cell_m
+        keys, line = keys[ok], line[ok]
+        if len(keys) < max(2, min_cover * has.sum()):
+            continue
+        at = np.interp(ks, keys, line)
+        # only where a curb cell lies within half the allowed gap, or 1 m past its ends
+        nearest = np.abs(ks[:, None] - keys[None, :]).min(axis=1) if len(keys) * n < 4e7 else None
+        if nearest is None:
+            pos = np.searchsorted(keys, ks).clip(1, len(keys) - 1)
+            nearest = np.minimum(np.abs(ks - keys[pos - 1]), np.abs(keys[pos] - ks))
+        inside = (ks >= keys[0]) & (ks <= keys[-1])
+        valid = np.where(inside, nearest <= max_gap / 2, nearest <= 1.0 / (2 * cell_m))
+        # the walk's last cell toward this curb, per section
+        edge = np.full(n, -np.inf)
+        np.maximum.at(edge, sec[p], v[p] * side)
+        edge = np.where(has, edge, np.nan)
+        s = np.clip(sec, 0, n - 1)
+        band = in_range & valid[s] & np.isfinite(edge[s]) & (v * side > edge[s]) & (v * side <= at[s] * side + 0.5)
+        out[box] |= band & ~p
+    return out
+
+
+def _ringed_by(mask, by, share_min, area_max_cells):
+    """The connected parts of *mask* (not touching the raster's border, at most
+    *area_max_cells* large) whose ring of neighbouring cells is at least *share_min*
+    cells of *by*. O(C)."""
+    lab, n = ndimage.label(mask)
+    if not n:
+        return np.zeros(mask.shape, bool)
+    # the ring: cells outside the parts with a part among their 8 neighbours
+    ring = ndimage.grey_dilation(lab, size=3) * (lab == 0)
+    on = ring > 0
+    total = np.bincount(ring[on], minlength=n + 1)
+    hits = np.bincount(ring[on], weights=by[on], minlength=n + 1)
+    area = np.bincount(lab.ravel(), minlength=n + 1)
+    ok = (hits >= share_min * np.maximum(total, 1)) & (area <= area_max_cells)
+    ok[0] = False
+    ok[np.unique(np.r_[lab[0], lab[-1], lab[:, 0], lab[:, -1]])] = False
+    return ok[lab]
+
+
+def _to_edges(part, edges, radius_cells):
+    """Cells of the gaps (narrower than twice *radius_cells*) between *part* and *edges*,
+    or between *edges* beside it, within that distance of the part. O(C) in the part's
+    bounding box."""
+    out = np.zeros(part.shape, bool)
+    ii, jj = np.nonzero(part)
+    if not len(ii):
+        return out
+    r = int(np.ceil(2 * radius_cells)) + 2
+    box = (slice(max(ii.min() - r, 0), ii.max() + r + 1), slice(max(jj.min() - r, 0), jj.max() + r + 1))
+    p, e = part[box], edges[box]
+    gap = fill_gaps(p | e, radius_cells) & ~p & ~e
+    out[box] = gap & (ndimage.distance_transform_edt(~p) <= 2 * radius_cells)
+    return out
+
+
 def _slopes(xyz, axis, step_m=2.0):
     """Median running and cross slope (%) of planes fitted to stretches along *axis*."""
     perp = np.array([-axis[1], axis[0]])
@@ -155,7 +304,8 @@ def sidewalk_issues(rec, standard):
 
 
 def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5, level_step_m=0.05,
-                      min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0):
+                      min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0,
+                      ring_walk_min=0.5, patch_max_m2=12.0):
     """Sidewalk polygons of a classified cloud.
 
     Parameters
@@ -190,6 +340,10 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         ``surface_min_width_m`` ignores holes in the walk up to this area (m²): a trunk, a
         post, a bench, a bin; a building's projection wrapped by bridged shadows is larger
         and narrows the surface.
+    ring_walk_min, patch_max_m2 : float
+        An unseen patch up to *patch_max_m2* (m²) whose ring of neighbouring cells is at
+        least this share walk is walk hidden behind something (a crown, a bench, a car on
+        the far side of the walk); one ringed by walls (a building's projection) is not.
 
     Returns
     -------
@@ -202,11 +356,19 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     grid = Grid(xyz[walk, :2], cell_m, pad=int(np.ceil(gap_m / cell_m)) + 2)
     occ = grid.occupancy(xyz[walk, :2])
     surface = fill_gaps(occ, gap_m / cell_m)
-    # the walk level everywhere (the nearest sidewalk cell's where none was seen)
+    # the walk level everywhere: where none was seen, a Gaussian-weighted mean of the seen
+    # levels around (the nearest seen cell's level alone would make a step halfway across
+    # a shadow on a sloping street, and cut the sidewalk there), but the nearest level
+    # where the mean strays a level step from it (across a terrace's edge, which stays a step)
     level = grid.median(xyz[walk, :2], xyz[walk, 2])
     known = np.isfinite(level)
     _, (ni, nj) = ndimage.distance_transform_edt(~known, return_indices=True)
-    level = level[ni, nj]
+    nearest = level[ni, nj]
+    sigma = shadow_m / cell_m
+    weight = ndimage.gaussian_filter(known.astype(np.float64), sigma)
+    mean = ndimage.gaussian_filter(np.where(known, level, 0.0), sigma) / np.maximum(weight, 1e-12)
+    smooth = ~known & (weight > 1e-6) & (np.abs(mean - nearest) <= level_step_m)
+    level = np.where(smooth, mean, nearest)
     # what else was seen, by its height above the walk level: standing on the ground
     # (walls, kerbs, trunks, posts, the road) bounds the walk and makes the ground there
     # observed; what shows only higher up (a tree crown, an awning) does neither
@@ -216,12 +378,19 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     other_seen = grid.occupancy(xyz[rest[above < ground_band_m], :2])
     # the road and the curb, with the road under the cars parked on it
     road_area = fill_gaps(grid.occupancy(xyz[np.isin(cls, (C.ROAD, C.CURB)), :2]), 1.5 / cell_m)
+    curb_cells = grid.occupancy(xyz[cls == C.CURB, :2])
     observed = fill_gaps(other_seen | surface, gap_m / cell_m)
     # a shadow is bridged between the sidewalk and the road (a car parked at the curb
     # hides the sidewalk behind it up to the curb line), never onto the road
     shadow = fill_gaps(surface | road_area, shadow_m / cell_m) & ~observed & ~road_area
     seen_walk = surface.copy()
     surface |= shadow
+    # an unseen patch ringed mostly by walk (the ground behind a tree's crown or a bench,
+    # seen past them from the road) is walk too; a building's projection, ringed by its
+    # own walls, is not
+    patch = _ringed_by(~observed & ~road_area & ~surface, surface, ring_walk_min, patch_max_m2 / cell_m ** 2)
+    shadow |= patch
+    surface |= patch
     # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
     is_other = cls[rest] == C.OTHER
     ij, hgt = rij[is_other], above[is_other]
@@ -238,6 +407,18 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     clear = surface & ~obstacle
     # the edges a width may end against: seen, not walkable
     seen_other = other_seen & ~surface
+    # what stands on a walk and is small (a bench, a bin, a post: an other-class part of
+    # at most hole_max_m2) does not bound its surface; walls, buildings, stairs, the road do
+    low = above < ground_band_m
+    standing = grid.occupancy(xyz[rest[low & (cls[rest] == C.OTHER)], :2]) & seen_other
+    classed = grid.occupancy(xyz[rest[low & (cls[rest] != C.OTHER)], :2])  # road, curb, stairs, ramps
+    loose = standing & ~classed
+    classed = fill_gaps(classed, gap_m / cell_m)
+    lab_l, n_l = ndimage.label(loose, structure=np.ones((3, 3)))
+    if n_l:
+        loose = np.r_[False, np.bincount(lab_l.ravel(), minlength=n_l + 1)[1:] * cell_m ** 2 <= hole_max_m2][lab_l]
+    # a walk that runs into a ramp goes on up it: a ramp is no edge of its surface
+    ramp_cells = fill_gaps(grid.occupancy(xyz[cls == C.RAMP, :2]), gap_m / cell_m)
     # flat ground of another class: cells whose other points all lie within 5 cm of the
     # walk level (a tree pit, a grate; a wall's cells hold points higher up)
     top = np.full(grid.shape, -np.inf)
@@ -246,6 +427,8 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     # one sidewalk per level: a terrace above the sidewalk is its own, even where they touch
     lab, n = grid_levels(level, level_step_m, mask=surface)
     lab += 1  # parts are numbered from 1, 0 outside
+    # a level smaller than a sidewalk (a few cells of a tree pit's grate) is no other level
+    levels = np.r_[False, np.bincount(lab.ravel(), minlength=n + 1)[1:] * cell_m ** 2 >= min_area_m2][lab]
     out = []
     for part, area in parts(lab, n, cell_m, min_area_m2):
         ii, jj = np.nonzero(part)
@@ -256,33 +439,45 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         u = pts @ axis
         length = (u.max() - u.min() + 1) * cell_m
         # a width ends against something seen: not walkable, an obstacle, or another level
-        other_level = surface & ~part
-        width, where = min_clear_width(clear & part, cell_m, axis, seen_other | obstacle | other_level,
-                                       observed=seen_walk)
+        other_level = levels & ~part
+        # the walk runs to its curb: what lies between them, hidden behind or under a
+        # parked car, is walk (seen things there stay obstacles for the clear width)
+        to_curb = curb_side(part, curb_cells, axis, cell_m) & ~other_level & ~surface
+        hidden = to_curb & ~observed
+        area = float((part | to_curb).sum()) * cell_m ** 2
+        width, where = min_clear_width((clear & part) | hidden, cell_m, axis, seen_other | obstacle | other_level,
+                                       observed=seen_walk | hidden, edge_gap_m=gap_m)
         # the surface's own width ignores what stands on it: its holes up to hole_max_m2,
         # and flat ground of another class at its edge (a tree pit or a grate against the
         # curb, the trunk in it a hole then); not a building or another level
         flat_here = flat_other & ndimage.binary_dilation(part, iterations=2)
-        base = part | flat_here
-        holes = ndimage.binary_fill_holes(base) & ~base
+        # the last scan row stops short of a wall (or of a bench by it) by up to a row's
+        # spacing: the walk runs on to it
+        to_wall = _to_edges(part, standing, gap_m / cell_m) & ~surface & ~classed
+        base = part | flat_here | to_curb | to_wall
+        # a hole is closed by the walk and what bounds it: a bench by the wall is one
+        closed = base
+        holes = ndimage.binary_fill_holes(closed) & ~closed
         lab_h, n_h = ndimage.label(holes)
         if n_h:
-            small = np.r_[False, ndimage.sum(holes, lab_h, np.arange(1, n_h + 1)) * cell_m ** 2 <= hole_max_m2]
-            base = base | small[lab_h]
+            idx = np.arange(1, n_h + 1)
+            small = ndimage.sum(holes, lab_h, idx) * cell_m ** 2 <= hole_max_m2
+            small &= ndimage.maximum(ndimage.binary_dilation(base), lab_h, idx) > 0  # this walk's
+            base = base | np.r_[False, small][lab_h]
         whole = base & ~other_level
-        surface_width, _ = min_clear_width(whole, cell_m, axis, seen_other | other_level,
-                                           observed=seen_walk | (whole & ~part))
+        surface_width, _ = min_clear_width(whole, cell_m, axis, (seen_other & ~to_curb & ~ramp_cells) | other_level,
+                                           observed=seen_walk | (whole & ~part), edge_gap_m=gap_m)
         members = np.flatnonzero(walk)
         mij = grid.index(xyz[members, :2])
         members = members[part[mij[:, 0], mij[:, 1]]]
         if len(members) < 20:  # a part of bridged shadow only: nothing measured there
             continue
         running, cross = _slopes(xyz[members], axis)
-        poly = polygonize(part, grid)
+        poly = polygonize(part | to_curb, grid)
         if poly is None:
             continue
         rec = {"geometry": poly, "footway": "sidewalk", "min_width_m": round(width, 3),
-               "unobserved_pct": round(100.0 * float((shadow & part).sum()) / max(1, part.sum()), 1),
+               "unobserved_pct": round(100.0 * float(((shadow & part) | hidden).sum()) / max(1, (part | to_curb).sum()), 1),
                "surface_min_width_m": round(surface_width, 3), "mean_width_m": round(area / length, 3),
                "area_m2": round(float(area), 2), "length_m": round(float(length), 2),
                "cross_slope_pct": None if cross is None else round(cross, 2),

@@ -191,10 +191,15 @@ class _Street:
         self.mesh.add_box(f, (0.0, x1 - x0), vr, (z0, z0 + sd["facade_h"]),
                           {"front": C.OTHER, "back": C.OTHER, "right": C.OTHER, "left": C.OTHER}, oid)
         self.objects["obstacles"].append({"id": oid, "what": "building projection", "side": s})
-        for sw in self.objects["sidewalks"]:
-            if sw["side"] == s:
-                sw["min_width_m"] = min(sw["min_width_m"], W - depth)
+        self._narrows(s, W - depth)
         self.reserve(s, x0, x1)
+
+    def _narrows(self, s, clear_m):
+        """Side *s*'s street-level sidewalk is only *clear_m* wide somewhere (something
+        stands on its facade side)."""
+        for sw in self.objects["sidewalks"]:
+            if sw["side"] == s and "what" not in sw:
+                sw["min_width_m"] = min(sw["min_width_m"], clear_m)
 
     def add_facade(self, s, recesses):
         """Facade wall behind side *s*'s sidewalk; *recesses*: list of (x0, x1, depth)."""
@@ -261,9 +266,10 @@ class _Street:
         f = self.frame(s, x0 + (width if s == 1 else 0.0), d_start, "in")
         # frame 'left' of 'in' is -x for s=+1 and +x for s=-1: v from 0 to width covers x0..x0+width
         risers, treads, z_top, _ = self.add_flight(f, 0.0, z_base, n, riser, tread, (0.0, width), porch, sid)
-        if protrude_steps > 0:  # handrails beside the protruding steps
+        if protrude_steps > 0:  # handrails beside the protruding steps, which take sidewalk
             for v0 in (-0.05, width):
                 self.add_railing(f, (0.0, protrude_steps * tread), (v0, v0 + 0.05), z_base, z_top, sid)
+            self._narrows(s, d_start)
         self.reserve(s, x0 - 0.2, x0 + width + 0.2)
         self.objects["stairs"].append(self._stair_record(sid, "straight", s, risers, treads, width, f,
                                                          coplanar=protrude_steps == 0, base_z=z_base,
@@ -286,6 +292,7 @@ class _Street:
         # open side wall (toward the road) along flight 1 and the landing
         vrail = (v1[0] - 0.05, v1[0]) if v1[0] == 0.0 else (v1[1], v1[1] + 0.05)
         self.add_railing(f1, (0.0, end1), vrail, z_base, z1, sid)
+        self._narrows(s, d_in - 0.05)  # flight 1 and its railing stand on the sidewalk
         xl = x0 + end1 - width  # the landing spans the last `width` metres of flight 1's box
         f2 = self.frame(s, xl + (width if s == 1 else 0.0), W, "in")
         r2, t2, z2, _ = self.add_flight(f2, 0.0, z1, n2, riser, tread, (0.0, width), porch, sid)
@@ -357,9 +364,7 @@ class _Street:
                                           "min_width_m": depth, "elevation_m": rise,
                                           "footprint": self._fp(f, 0.0, length, *vr)})
         # the terrace (and its ramp and stair) take the back of the street-level sidewalk
-        for sw in self.objects["sidewalks"]:
-            if sw["side"] == s and "what" not in sw:
-                sw["min_width_m"] = min(sw["min_width_m"], d0)
+        self._narrows(s, d0)
         self.reserve(s, x0 - ramp_len - 0.5, x0 + length + run + 0.5)
         return d0
 
