@@ -7,6 +7,11 @@ travel (its main axis), each the longest unobstructed run of walkable cells
 standing 0.05-2.2 m above the walkable surface: poles, tree pits, benches, bollards) are
 taken out of the surface first; ``surface_min_width_m`` is the same measure with them
 ignored. Slopes come from planes fitted to 2 m stretches along the main axis.
+
+What the scanner did not see is filled where the geometry says what it is: a scan shadow
+between the walk and the road (a parked car) is walk; the walk runs on to its curb line,
+interpolated between the stretches of curb seen between parked cars (:func:`curb_side`);
+and a width runs on to the wall or curb just beyond the last scan row.
 """
 import numpy as np
 from scipy import ndimage
@@ -217,10 +222,8 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
             continue
         at = np.interp(ks, keys, line)
         # only where a curb cell lies within half the allowed gap, or 1 m past its ends
-        nearest = np.abs(ks[:, None] - keys[None, :]).min(axis=1) if len(keys) * n < 4e7 else None
-        if nearest is None:
-            pos = np.searchsorted(keys, ks).clip(1, len(keys) - 1)
-            nearest = np.minimum(np.abs(ks - keys[pos - 1]), np.abs(keys[pos] - ks))
+        pos = np.searchsorted(keys, ks).clip(1, len(keys) - 1)
+        nearest = np.minimum(np.abs(ks - keys[pos - 1]), np.abs(keys[pos] - ks))
         inside = (ks >= keys[0]) & (ks <= keys[-1])
         valid = np.where(inside, nearest <= max_gap / 2, nearest <= 1.0 / (2 * cell_m))
         # the walk's last cell toward this curb, per section
@@ -231,25 +234,6 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
         band = in_range & valid[s] & np.isfinite(edge[s]) & (v * side > edge[s]) & (v * side <= at[s] * side + 0.5)
         out[box] |= band & ~p
     return out
-
-
-def _ringed_by(mask, by, share_min, area_max_cells):
-    """The connected parts of *mask* (not touching the raster's border, at most
-    *area_max_cells* large) whose ring of neighbouring cells is at least *share_min*
-    cells of *by*. O(C)."""
-    lab, n = ndimage.label(mask)
-    if not n:
-        return np.zeros(mask.shape, bool)
-    # the ring: cells outside the parts with a part among their 8 neighbours
-    ring = ndimage.grey_dilation(lab, size=3) * (lab == 0)
-    on = ring > 0
-    total = np.bincount(ring[on], minlength=n + 1)
-    hits = np.bincount(ring[on], weights=by[on], minlength=n + 1)
-    area = np.bincount(lab.ravel(), minlength=n + 1)
-    ok = (hits >= share_min * np.maximum(total, 1)) & (area <= area_max_cells)
-    ok[0] = False
-    ok[np.unique(np.r_[lab[0], lab[-1], lab[:, 0], lab[:, -1]])] = False
-    return ok[lab]
 
 
 def _to_edges(part, edges, radius_cells):
@@ -304,8 +288,7 @@ def sidewalk_issues(rec, standard):
 
 
 def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5, level_step_m=0.05,
-                      min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0,
-                      ring_walk_min=0.5, patch_max_m2=12.0):
+                      min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0):
     """Sidewalk polygons of a classified cloud.
 
     Parameters
@@ -340,10 +323,6 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         ``surface_min_width_m`` ignores holes in the walk up to this area (m²): a trunk, a
         post, a bench, a bin; a building's projection wrapped by bridged shadows is larger
         and narrows the surface.
-    ring_walk_min, patch_max_m2 : float
-        An unseen patch up to *patch_max_m2* (m²) whose ring of neighbouring cells is at
-        least this share walk is walk hidden behind something (a crown, a bench, a car on
-        the far side of the walk); one ringed by walls (a building's projection) is not.
 
     Returns
     -------
@@ -385,12 +364,6 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     shadow = fill_gaps(surface | road_area, shadow_m / cell_m) & ~observed & ~road_area
     seen_walk = surface.copy()
     surface |= shadow
-    # an unseen patch ringed mostly by walk (the ground behind a tree's crown or a bench,
-    # seen past them from the road) is walk too; a building's projection, ringed by its
-    # own walls, is not
-    patch = _ringed_by(~observed & ~road_area & ~surface, surface, ring_walk_min, patch_max_m2 / cell_m ** 2)
-    shadow |= patch
-    surface |= patch
     # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
     is_other = cls[rest] == C.OTHER
     ij, hgt = rij[is_other], above[is_other]
@@ -407,16 +380,11 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     clear = surface & ~obstacle
     # the edges a width may end against: seen, not walkable
     seen_other = other_seen & ~surface
-    # what stands on a walk and is small (a bench, a bin, a post: an other-class part of
-    # at most hole_max_m2) does not bound its surface; walls, buildings, stairs, the road do
+    # other-class things standing on the ground (walls, benches, posts), and the ground of
+    # the other classes (road, curb, stairs, ramps) with its sampling gaps
     low = above < ground_band_m
     standing = grid.occupancy(xyz[rest[low & (cls[rest] == C.OTHER)], :2]) & seen_other
-    classed = grid.occupancy(xyz[rest[low & (cls[rest] != C.OTHER)], :2])  # road, curb, stairs, ramps
-    loose = standing & ~classed
-    classed = fill_gaps(classed, gap_m / cell_m)
-    lab_l, n_l = ndimage.label(loose, structure=np.ones((3, 3)))
-    if n_l:
-        loose = np.r_[False, np.bincount(lab_l.ravel(), minlength=n_l + 1)[1:] * cell_m ** 2 <= hole_max_m2][lab_l]
+    classed = fill_gaps(grid.occupancy(xyz[rest[low & (cls[rest] != C.OTHER)], :2]), gap_m / cell_m)
     # a walk that runs into a ramp goes on up it: a ramp is no edge of its surface
     ramp_cells = fill_gaps(grid.occupancy(xyz[cls == C.RAMP, :2]), gap_m / cell_m)
     # flat ground of another class: cells whose other points all lie within 5 cm of the
@@ -455,9 +423,8 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         # spacing: the walk runs on to it
         to_wall = _to_edges(part, standing, gap_m / cell_m) & ~surface & ~classed
         base = part | flat_here | to_curb | to_wall
-        # a hole is closed by the walk and what bounds it: a bench by the wall is one
-        closed = base
-        holes = ndimage.binary_fill_holes(closed) & ~closed
+        # (a bench by the wall is one once the walk runs on to the wall behind it)
+        holes = ndimage.binary_fill_holes(base) & ~base
         lab_h, n_h = ndimage.label(holes)
         if n_h:
             idx = np.arange(1, n_h + 1)
