@@ -434,6 +434,9 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         whole = base & ~other_level
         surface_width, _ = min_clear_width(whole, cell_m, axis, (seen_other & ~to_curb & ~ramp_cells) | other_level,
                                            observed=seen_walk | (whole & ~part), edge_gap_m=gap_m)
+        # the surface holds the clear walk, so it is at least as wide; a narrower figure
+        # comes from a cross section the clear width did not trust (one ending in a shadow)
+        surface_width = max(surface_width, width)
         members = np.flatnonzero(walk)
         mij = grid.index(xyz[members, :2])
         members = members[part[mij[:, 0], mij[:, 1]]]
