@@ -401,6 +401,15 @@ def test_sidewalk_bounding_wall_takes_no_width(narrowing):
     assert within(w["min_width_m"], NARROW_W if narrowing else WALK_W, 0.05), w["min_width_m"]
 
 
+def _the_one_sidewalk(parts):
+    """The sidewalk record of a scene of (points, class) parts; there must be one."""
+    xyz = np.concatenate([p for p, _ in parts])
+    cls = np.concatenate([np.full(len(p), c, dtype=np.uint8) for p, c in parts])
+    walks = extract_features(xyz, cls, "iso21542")["sidewalks"]
+    assert len(walks) == 1, [(w["area_m2"], w["surface_min_width_m"]) for w in walks]
+    return walks[0]
+
+
 def test_sidewalk_hidden_behind_a_parked_car_and_under_a_crown():
     """The scanner on the road sees neither the sidewalk behind a car parked at the curb
     nor the ground under a low tree crown: both are bridged, and the sidewalk keeps its
@@ -428,11 +437,7 @@ def test_sidewalk_hidden_behind_a_parked_car_and_under_a_crown():
     ]
     for x in car_x:
         parts.append((face_u(rng, x, car_y[0], car_y[1], lambda y: 0 * y + 0.3, lambda y: 0 * y + 1.5), C.OTHER))
-    xyz = np.concatenate([p for p, _ in parts])
-    cls = np.concatenate([np.full(len(p), c, dtype=np.uint8) for p, c in parts])
-    walks = extract_features(xyz, cls, "iso21542")["sidewalks"]
-    assert len(walks) == 1, [(w["area_m2"], w["surface_min_width_m"]) for w in walks]
-    w = walks[0]
+    w = _the_one_sidewalk(parts)
     assert within(w["surface_min_width_m"], WALK_W, 0.10), w["surface_min_width_m"]
     assert within(w["min_width_m"], WALK_W, 0.10), w["min_width_m"]
     assert w["unobserved_pct"] > 5.0, w["unobserved_pct"]
@@ -471,11 +476,7 @@ def test_sidewalk_behind_a_row_of_cars_on_the_curb_and_a_bench_by_the_wall():
     for a, b in cars:  # each car's side toward the scanner and its roof, 0.3-1.5 m up
         parts.append((face_v(rng, car_y[0], a, b, lambda x: 0 * x + 0.3, lambda x: 0 * x + 1.5), C.OTHER))
         parts.append((horizontal(rng, a, b, *car_y, lambda x, y: 0 * x + 1.5), C.OTHER))
-    xyz = np.concatenate([p for p, _ in parts])
-    cls = np.concatenate([np.full(len(p), c, dtype=np.uint8) for p, c in parts])
-    walks = extract_features(xyz, cls, "iso21542")["sidewalks"]
-    assert len(walks) == 1, [(w["area_m2"], w["surface_min_width_m"]) for w in walks]
-    w = walks[0]
+    w = _the_one_sidewalk(parts)
     assert within(w["surface_min_width_m"], WALK_W, 0.10), w["surface_min_width_m"]
     # its outline too: the cells along both edges count whole (0.2 m of width at most)
     assert within(w["area_m2"], WALK_W * length, 0.2 * length), w["area_m2"]
