@@ -411,6 +411,13 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         # the walk runs to its curb: what lies between them, hidden behind or under a
         # parked car, is walk (seen things there stay obstacles for the clear width)
         to_curb = curb_side(part, curb_cells, axis, cell_m) & ~other_level & ~surface
+        # slivers of shadow left inside between the bridged shadows and that extension
+        walk_area = part | to_curb
+        gaps = ndimage.binary_fill_holes(walk_area) & ~walk_area & ~other_level
+        lab_g, n_g = ndimage.label(gaps)
+        if n_g:
+            seen_share = ndimage.mean(observed, lab_g, np.arange(1, n_g + 1))
+            to_curb |= np.r_[False, seen_share < 0.1][lab_g]
         hidden = to_curb & ~observed
         area = float((part | to_curb).sum()) * cell_m ** 2
         width, where = min_clear_width((clear & part) | hidden, cell_m, axis, seen_other | obstacle | other_level,
