@@ -5,7 +5,7 @@ import pytest
 from urban_ground.core import InputError
 from urban_ground.core import classes as C
 from urban_ground.core.classify import curbs, geometric, refine, segmentation as seg, topology
-from urban_ground.core.classify.normals import knn, pca_normals
+from urban_ground.core.classify.normals import knn, pca_normals, sym3_smallest_eigen
 from urban_ground.core.classify.params import ClassifierParams, load_params
 
 RNG = np.random.default_rng(42)
@@ -59,6 +59,30 @@ def test_pca_normals_and_residual_of_planes():
     assert np.median(np.abs(n[len(flat):, 1])) > 0.99
     assert np.median(r[: len(flat)][inner]) < 0.005
     np.testing.assert_allclose(geometric.tilt_deg(np.array([[0, 0, 1], [1, 0, 0], [0, 1, 1]])), [0, 90, 45], atol=1e-9)
+
+
+def test_closed_form_eigen_matches_lapack():
+    """The closed-form 3x3 eigen solution agrees with LAPACK's on covariances of planes,
+    lines, blobs and random point sets (eigenvalues to 1e-9 of their sum, the smallest
+    one's eigenvector up to sign), and gives (0, 0, 1) for a multiple of the identity."""
+    rng = np.random.default_rng(3)
+    shapes = [(1.0, 0.7, 0.01), (1.0, 0.01, 0.01), (1.0, 1.0, 1.0), (1.0, 0.5, 0.3)]
+    pts = np.concatenate([rng.normal(size=(500, 30, 3)) * np.array(s) for s in shapes])
+    rot = np.linalg.qr(rng.normal(size=(len(pts), 3, 3)))[0]
+    pts = np.einsum("ckj,cij->cki", pts, rot)
+    pts -= pts.mean(axis=1, keepdims=True)
+    cov = np.einsum("cki,ckj->cij", pts, pts) / pts.shape[1]
+    evals, vec = sym3_smallest_eigen(cov)
+    ref_vals, ref_vecs = np.linalg.eigh(cov)
+    np.testing.assert_allclose(evals, ref_vals, atol=1e-9 * ref_vals.sum(axis=1).max())
+    plane_like = ref_vals[:, 1] > 10 * ref_vals[:, 0]
+    dots = np.abs(np.einsum("ci,ci->c", vec, ref_vecs[:, :, 0]))
+    assert dots[plane_like].min() > 1 - 1e-6
+    np.testing.assert_allclose(np.linalg.norm(vec, axis=1), 1.0)
+    e, v = sym3_smallest_eigen(np.stack([2.0 * np.eye(3), np.zeros((3, 3))]))
+    np.testing.assert_allclose(e, [[2, 2, 2], [0, 0, 0]], atol=1e-12)
+    np.testing.assert_allclose(v, [[0, 0, 1], [0, 0, 1]])
+    assert sym3_smallest_eigen(cov, vectors=False)[1] is None
 
 
 def test_segmentation_split_and_merge():
