@@ -76,41 +76,25 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     run_len = sv[last] - sv[first] + 1.0
     run_slice = ss[first]
     n_sl = int(sl.max()) + 1
+    if edge_known is not None:
+        u_mid = u.min() + 2.0 * run_slice + 1.0
+        reach = int(np.floor(edge_gap_m / cell_m))
+        if reach > 0:
+            # the cells between a run's end and an edge just beyond it belong to the run
+            k = np.arange(1, reach + 1)
+            for end, sign in ((sv[first], -1.0), (sv[last], 1.0)):
+                hit = _cells_at(edge_known, u_mid, end[:, None] + sign * k[None, :], axis, perp)
+                run_len = run_len + np.where(hit.any(axis=1), hit.argmax(axis=1), 0)  # cells before the edge
     width = np.zeros(n_sl)
     np.maximum.at(width, run_slice, run_len)
     best_run = np.full(n_sl, -1)
     is_best = run_len >= width[run_slice] - 1e-9
     best_run[run_slice[is_best]] = np.flatnonzero(is_best)
     if edge_known is not None:
-        u_mid = u.min() + 2.0 * run_slice + 1.0
-        reach = int(np.floor(edge_gap_m / cell_m))
-        if reach > 0:
-            # the cells between a run's end and an edge just beyond it belong to the run
-            extra = np.zeros(len(first))
-            for end, sign in ((sv[first], -1.0), (sv[last], 1.0)):
-                k = np.arange(1, reach + 1)
-                vv = end[:, None] + sign * k[None, :]
-                pos = np.rint(u_mid[:, None, None] * axis + vv[:, :, None] * perp).astype(np.int64)
-                inside = ((pos >= 0) & (pos < np.array(mask.shape))).all(axis=2)
-                hit = np.zeros(vv.shape, bool)
-                hit[inside] = edge_known[pos[inside][:, 0], pos[inside][:, 1]]
-                at = np.where(hit.any(axis=1), hit.argmax(axis=1), 0)  # cells before the edge
-                extra += at
-            run_len = run_len + extra
-            width[:] = 0.0
-            np.maximum.at(width, run_slice, run_len)
-            is_best = run_len >= width[run_slice] - 1e-9
-            best_run[:] = -1
-            best_run[run_slice[is_best]] = np.flatnonzero(is_best)
         # a run's ends are real edges when observed non-walkable cells lie just beyond them
         known = ndimage.binary_dilation(edge_known, iterations=2)
-        ends_ok = np.ones(len(first), bool)
-        for vv in (sv[first] - 1.5, sv[last] + 1.5):
-            pos = np.rint(u_mid[:, None] * axis[None, :] + vv[:, None] * perp[None, :]).astype(np.int64)
-            inside = (pos[:, 0] >= 0) & (pos[:, 1] >= 0) & (pos[:, 0] < mask.shape[0]) & (pos[:, 1] < mask.shape[1])
-            ok = np.zeros(len(first), bool)
-            ok[inside] = known[pos[inside, 0], pos[inside, 1]]
-            ends_ok &= ok
+        ends_ok = (_cells_at(known, u_mid, sv[first] - 1.5, axis, perp)
+                   & _cells_at(known, u_mid, sv[last] + 1.5, axis, perp))
     else:
         ends_ok = np.ones(len(first), bool)
     ends_known = ends_ok.copy()
@@ -145,6 +129,27 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     where = mid_u * axis + mid_v * perp
     del run
     return w * cell_m, (float(where[0]), float(where[1]))
+
+
+def _cells_at(mask, u, v, axis, perp):
+    """*mask* at the points (u, v) of the cross sections' frame (u along *axis*, v along
+    *perp*, in cells): *u* (R,), *v* (R,) or (R, K); False outside the raster."""
+    u = u.reshape(u.shape + (1,) * (v.ndim - 1))
+    pos = np.rint(u[..., None] * axis + v[..., None] * perp).astype(np.int64)
+    inside = ((pos >= 0) & (pos < np.array(mask.shape))).all(axis=-1)
+    out = np.zeros(v.shape, bool)
+    out[inside] = mask[pos[inside][:, 0], pos[inside][:, 1]]
+    return out
+
+
+def _part_box(part, margin):
+    """The slices of *part*'s bounding box grown by *margin* cells (clipped to the raster),
+    or None for an empty part."""
+    ii, jj = np.nonzero(part)
+    if not len(ii):
+        return None
+    return (slice(max(ii.min() - margin, 0), ii.max() + margin + 1),
+            slice(max(jj.min() - margin, 0), jj.max() + margin + 1))
 
 
 def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12.0, outlier_m=0.3):
@@ -183,13 +188,9 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
     the walk's bounding box.
     """
     out = np.zeros(part.shape, bool)
-    ii, jj = np.nonzero(part)
-    if len(ii) < 4 or not curb.any():
+    if np.count_nonzero(part) < 4 or not curb.any():
         return out
-    reach = int(np.ceil(near_m / cell_m)) + 2
-    lo = np.maximum([ii.min() - reach, jj.min() - reach], 0)
-    hi = np.minimum([ii.max() + reach + 1, jj.max() + reach + 1], part.shape)
-    box = (slice(lo[0], hi[0]), slice(lo[1], hi[1]))
+    box = _part_box(part, int(np.ceil(near_m / cell_m)) + 2)
     p, c = part[box], curb[box]
     near = ndimage.distance_transform_edt(~p) <= near_m / cell_m
     perp = np.array([-axis[1], axis[0]])
@@ -241,11 +242,9 @@ def _to_edges(part, edges, radius_cells):
     or between *edges* beside it, within that distance of the part. O(C) in the part's
     bounding box."""
     out = np.zeros(part.shape, bool)
-    ii, jj = np.nonzero(part)
-    if not len(ii):
+    box = _part_box(part, int(np.ceil(2 * radius_cells)) + 2)
+    if box is None:
         return out
-    r = int(np.ceil(2 * radius_cells)) + 2
-    box = (slice(max(ii.min() - r, 0), ii.max() + r + 1), slice(max(jj.min() - r, 0), jj.max() + r + 1))
     p, e = part[box], edges[box]
     gap = fill_gaps(p | e, radius_cells) & ~p & ~e
     out[box] = gap & (ndimage.distance_transform_edt(~p) <= 2 * radius_cells)
@@ -397,8 +396,13 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     lab += 1  # parts are numbered from 1, 0 outside
     # a level smaller than a sidewalk (a few cells of a tree pit's grate) is no other level
     levels = np.r_[False, np.bincount(lab.ravel(), minlength=n + 1)[1:] * cell_m ** 2 >= min_area_m2][lab]
+    walk_pts = np.flatnonzero(walk)
+    walk_ij = grid.index(xyz[walk_pts, :2])
     out = []
     for part, area in parts(lab, n, cell_m, min_area_m2):
+        members = walk_pts[part[walk_ij[:, 0], walk_ij[:, 1]]]
+        if len(members) < 20:  # a part of bridged shadow only: nothing measured there
+            continue
         ii, jj = np.nonzero(part)
         pts = np.column_stack([ii, jj]).astype(np.float64)
         c = pts.mean(axis=0)
@@ -418,8 +422,9 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         if n_g:
             seen_share = ndimage.mean(observed, lab_g, np.arange(1, n_g + 1))
             to_curb |= np.r_[False, seen_share < 0.1][lab_g]
+            walk_area = part | to_curb
         hidden = to_curb & ~observed
-        area = float((part | to_curb).sum()) * cell_m ** 2
+        area = float(walk_area.sum()) * cell_m ** 2
         width, where = min_clear_width((clear & part) | hidden, cell_m, axis, seen_other | obstacle | other_level,
                                        observed=seen_walk | hidden, edge_gap_m=gap_m)
         # the surface's own width ignores what stands on it: its holes up to hole_max_m2,
@@ -444,17 +449,12 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         # the surface holds the clear walk, so it is at least as wide; a narrower figure
         # comes from a cross section the clear width did not trust (one ending in a shadow)
         surface_width = max(surface_width, width)
-        members = np.flatnonzero(walk)
-        mij = grid.index(xyz[members, :2])
-        members = members[part[mij[:, 0], mij[:, 1]]]
-        if len(members) < 20:  # a part of bridged shadow only: nothing measured there
-            continue
         running, cross = _slopes(xyz[members], axis)
-        poly = polygonize(part | to_curb, grid)
+        poly = polygonize(walk_area, grid)
         if poly is None:
             continue
         rec = {"geometry": poly, "footway": "sidewalk", "min_width_m": round(width, 3),
-               "unobserved_pct": round(100.0 * float(((shadow & part) | hidden).sum()) / max(1, (part | to_curb).sum()), 1),
+               "unobserved_pct": round(100.0 * float(((shadow & part) | hidden).sum()) / max(1, walk_area.sum()), 1),
                "surface_min_width_m": round(surface_width, 3), "mean_width_m": round(area / length, 3),
                "area_m2": round(float(area), 2), "length_m": round(float(length), 2),
                "cross_slope_pct": None if cross is None else round(cross, 2),
