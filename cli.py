@@ -89,11 +89,11 @@ def _cmd_classify(args):
         raise InputError("classify needs INPUT and --output OUT.laz (see --help)")
     overrides = {"topology": False} if args.geometry_only else {}
     params = load_params(args.config, **overrides)
-    from .core.stream import DEFAULT_STRIP_M, classify_scan
+    from .core.stream import classify_scan, default_strip_m
 
     def guard(reason):  # a file that would not fit in memory goes in strips, not to the OOM killer
-        print(f"note: {reason}; classifying it in {DEFAULT_STRIP_M:g} m strips (--tile-m to choose the width)",
-              file=sys.stderr)
+        print(f"note: {reason}; classifying it in {default_strip_m(args.input, args.overlap_m):g} m strips "
+              f"(--tile-m to choose the width)", file=sys.stderr)
 
     res = classify_scan(args.input, args.output, trajectory=args.trajectory, params=params, tile_m=args.tile_m,
                         overlap_m=args.overlap_m, scheduler=args.scheduler, progress=_Progress("classifying"),
@@ -247,13 +247,13 @@ def build_parser():
                    help="skip the topological verification (the paper's ablation, Fig. 16)")
     p.add_argument("--help-params", action="store_true", help="list every parameter with its default's source")
     p.add_argument("--tile-m", type=float,
-                   help="classify a file of any size in strips this wide (metres; 60 holds 1-2 M points of a "
-                        "street scan): memory is set by the strip, not the file")
+                   help="classify a file of any size in strips this wide (metres; 120 holds about 1.7 M points "
+                        "of a street scan): memory is set by the strip, not the file")
     p.add_argument("--overlap-m", type=float, default=5.0,
                    help="with --tile-m: context each strip sees beyond its borders (metres, default 5)")
     p.add_argument("--scheduler", help="classify the strips on Dask: 'local' (a cluster of this machine's cores) "
                                        "or a scheduler address tcp://host:8786 (implies strips of --tile-m, "
-                                       "default 60)")
+                                       "default 120, narrower for a scan too dense for the memory)")
     p.set_defaults(func=_cmd_classify)
 
     p = sub.add_parser("evaluate", help="precision, recall and F1 per class against a reference cloud",

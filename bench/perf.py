@@ -1,15 +1,15 @@
 """Speed and memory of the classifier by scene size, against the cost of one neighbour search.
 
     .venv/bin/python -P bench/perf.py [--sizes 0.5,1.6,5,16] [--runs 3] [--json bench/perf.json]
-                                      [--workdir DIR] [--strips-above 30]
+                                      [--workdir DIR] [--strips-above 10] [--strip-m 60]
 
 For each size (millions of points) a generated street scene of that size is written
 once (cached in --workdir); then each run is a fresh process (so its peak RSS is its own)
 that reads the scene and:
 
 * classifies it with its trajectory (``classify_points``, the whole pipeline in memory;
-  above ``--strips-above`` M points, ``stream.classify_large`` in 60 m strips, the way a
-  file larger than memory is processed) and times every stage;
+  above ``--strips-above`` M points, ``stream.classify_large`` in strips of ``--strip-m``
+  (default 60 m), the way a file larger than memory is processed) and times every stage;
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
@@ -36,7 +36,7 @@ CHILD = r"""
 import json, resource, sys, time
 import numpy as np
 from urban_ground.core.io import read_cloud, read_trajectory_csv
-scene, traj_path, mode, out = sys.argv[1:5]
+scene, traj_path, mode, out, strip_m = sys.argv[1:6]
 cloud = read_cloud(scene)
 traj = read_trajectory_csv(traj_path)
 rec = {"points": int(cloud.n_points), "mode": mode}
@@ -49,9 +49,10 @@ if mode == "memory":
 else:
     from urban_ground.core.stream import classify_large
     del cloud
-    r = classify_large(scene, out, trajectory=traj, tile_m=60.0, overlap_m=5.0)
+    r = classify_large(scene, out, trajectory=traj, tile_m=float(strip_m), overlap_m=5.0)
     rec["stages"] = {k: round(v, 3) for k, v in r["seconds"].items()}
     rec["strips"] = r["strips"]
+    rec["strip_m"] = float(strip_m)
     cloud = read_cloud(out)
     cls = np.asarray(cloud.las.classification)
 rec["classify_s"] = time.perf_counter() - t0
@@ -94,8 +95,11 @@ def main():
     ap.add_argument("--sizes", default="0.5,1.6,5,16", help="scene sizes, millions of points")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--strips-above", type=float, default=10.0,
-                    help="above this many million points classify in 60 m strips (default 10: the 16 M scene "
+                    help="above this many million points classify in strips (default 10: the 16 M scene "
                          "would need ~20 GB in one piece, most of this machine)")
+    ap.add_argument("--strip-m", type=float, default=60.0,
+                    help="strip width of the sizes classified in strips, m (default 60, the product's default; "
+                         "each strip also reads 5 m of context on both sides)")
     ap.add_argument("--runs-strips", type=int, default=1, help="runs of the sizes classified in strips (default 1)")
     ap.add_argument("--json", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "perf.json"))
     ap.add_argument("--workdir", default=os.path.join(tempfile.gettempdir(), "urban_ground_perf"))
@@ -109,7 +113,8 @@ def main():
         runs = []
         for i in range(args.runs if mode == "memory" else args.runs_strips):
             out = os.path.join(args.workdir, f"classified_{size:g}M.laz")
-            res = subprocess.run([sys.executable, "-P", "-c", CHILD, paths["scene"], paths["trajectory"], mode, out],
+            res = subprocess.run([sys.executable, "-P", "-c", CHILD, paths["scene"], paths["trajectory"], mode, out,
+                                  str(args.strip_m)],
                                  capture_output=True, text=True)
             if res.returncode:
                 sys.exit(f"run failed for {size} M points:\n{res.stderr[-3000:]}")

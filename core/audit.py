@@ -201,12 +201,12 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         stages.begin("classify")
         messages = []
         if len(inputs) == 1:
-            from .stream import DEFAULT_STRIP_M, classify_scan
+            from .stream import classify_scan, default_strip_m
 
             res = classify_scan(inputs[0], paths["classified"], trajectory=trajectory, params=params, tile_m=tile_m,
                                 overlap_m=overlap_m, scheduler=scheduler, progress=stages, worker=worker,
                                 on_guard=lambda reason: messages.append(
-                                    f"{reason}: classified in {DEFAULT_STRIP_M:g} m strips"))
+                                    f"{reason}: classified in {default_strip_m(inputs[0], overlap_m):g} m strips"))
             messages += res["messages"]
             if res["strips"]:
                 messages.append(f"classified in {res['strips']} strips; {res['regions_joined']} regions joined "

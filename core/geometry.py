@@ -43,9 +43,25 @@ def group_sorted(keys, values):
     ``unique_keys[g]`` are ``sorted_values[start[g]:start[g] + count[g]]``, ascending, so
     any order statistic of a group is one index. O(N log N).
     """
-    order = np.lexsort((values, keys))
-    uniq, start, count = np.unique(keys[order], return_index=True, return_counts=True)
-    return uniq, start, count, values[order]
+    # by value, then stably by key: the order of np.lexsort((values, keys)) up to ties of
+    # equal values (which return the same arrays), a fifth faster
+    keys, values = np.asarray(keys), np.asarray(values)
+    by_value = np.argsort(values)
+    order = by_value[np.argsort(keys[by_value], kind="stable")]
+    keys_sorted = keys[order]
+    start = np.flatnonzero(_run_starts(keys_sorted))
+    count = np.diff(np.append(start, len(keys_sorted)))
+    return keys_sorted[start], start, count, values[order]
+
+
+def _run_starts(sorted_keys):
+    """Where each run of equal values of *sorted_keys* (N,) starts: (N,) bool. O(N)
+    (np.unique would sort the sorted keys again)."""
+    first = np.empty(len(sorted_keys), dtype=bool)
+    if len(first):
+        first[0] = True
+        np.not_equal(sorted_keys[1:], sorted_keys[:-1], out=first[1:])
+    return first
 
 
 def group_median(keys, values, upper=True):
@@ -140,8 +156,17 @@ def floor_points(xyz, cell_m=0.025, max_spread_m=0.02):
     ij = np.floor((xyz[:, :2] - xyz[:, :2].min(axis=0)) / cell_m).astype(np.int64) + 1
     width = int(ij[:, 1].max()) + 2
     key = ij[:, 0] * width + ij[:, 1]
-    cells, start, count, zs = group_sorted(key, xyz[:, 2])
-    lo_cell, hi_cell = zs[start], zs[start + count - 1]
+    # only each cell's lowest and highest z are needed: one sort by key and two segment
+    # reductions (a third of the time of group_sorted's sort by key and z)
+    order = np.argsort(key, kind="stable")
+    key_sorted = key[order]
+    first = _run_starts(key_sorted)
+    start = np.flatnonzero(first)
+    cells = key_sorted[start]
+    zs = xyz[order, 2]
+    lo_cell, hi_cell = np.minimum.reduceat(zs, start), np.maximum.reduceat(zs, start)
+    cell_of_point = np.empty(len(key), dtype=np.int64)
+    cell_of_point[order] = np.cumsum(first) - 1
     lo, hi = lo_cell.copy(), hi_cell.copy()
     for di in (-1, 0, 1):
         for dj in (-1, 0, 1):
@@ -152,7 +177,6 @@ def floor_points(xyz, cell_m=0.025, max_spread_m=0.02):
             found = cells[at] == other
             lo[found] = np.minimum(lo[found], lo_cell[at[found]])
             hi[found] = np.maximum(hi[found], hi_cell[at[found]])
-    cell_of_point = np.searchsorted(cells, key)
     return (hi - lo)[cell_of_point] <= max_spread_m
 
 

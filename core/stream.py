@@ -31,7 +31,7 @@ from .io.atomic import atomic_output, check_output_path
 from .io.las import DECODE_ERRORS
 
 __all__ = ["classify_scan", "classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb",
-           "too_big_for_memory", "DEFAULT_STRIP_M"]
+           "too_big_for_memory", "DEFAULT_STRIP_M", "default_strip_m"]
 
 _LAS_SUFFIXES = (".las", ".laz")
 #: peak memory of the in-memory classifier per point (bench/perf.json: 1.22 KB at 1.6 M
@@ -39,8 +39,14 @@ _LAS_SUFFIXES = (".las", ".laz")
 _BYTES_PER_POINT = 1400
 #: share of the available memory a run may plan to use
 _MEMORY_SHARE = 0.8
-#: strip width when strips are used without one being given (1-2 M points of a street scan)
-DEFAULT_STRIP_M = 60.0
+#: strip width when strips are used without one being given: about 1.7 M points of a
+#: street scan (2.4 GB peak). Each strip also reads its *overlap_m* of context on both
+#: sides, which 120 m strips pay with 8 % more points and 60 m strips with 17 %
+#: (bench/perf.py, 16 M points: 1.10x against 1.25x the per-point cost of one 1.6 M piece).
+#: :func:`default_strip_m` narrows it for a scan too dense for this machine's memory.
+DEFAULT_STRIP_M = 120.0
+#: the narrowest strip :func:`default_strip_m` chooses
+_MIN_STRIP_M = 15.0
 
 
 def memory_needed_mb(n_points):
@@ -77,6 +83,26 @@ def too_big_for_memory(path):
         return None
     return (f"'{os.path.basename(os.fspath(path))}' has {n} points: classifying it in one piece needs about "
             f"{need / 1024:.1f} GB, more than the {have / 1024:.1f} GB available")
+
+
+def default_strip_m(path, overlap_m=5.0):
+    """Strip width (m) for *path* when none is given: :data:`DEFAULT_STRIP_M`, halved (down
+    to 15 m) while a strip of the file's mean density along its longer side, with its
+    context, would need more than the memory available (:func:`memory_needed_mb`).
+    Halving keeps the strips' borders on whole multiples of the wider width."""
+    from .io import read_header
+
+    header = read_header(path)
+    lo, hi = np.asarray(header.mins[:2], dtype=np.float64), np.asarray(header.maxs[:2], dtype=np.float64)
+    length_m = max(float(np.max(hi - lo)), 1e-9)
+    have = available_memory_mb()
+    width = DEFAULT_STRIP_M
+    while have is not None and width / 2 >= max(_MIN_STRIP_M, 2 * overlap_m + 1e-9):
+        points = header.point_count * min(1.0, (width + 2 * overlap_m) / length_m)
+        if memory_needed_mb(points) <= _MEMORY_SHARE * have:
+            break
+        width /= 2
+    return width
 
 
 def _strip_edges(header, tile_m):
@@ -228,7 +254,7 @@ def _stitch(n, index_paths, result_paths):
     return cls, out, offset - n_joined
 
 
-def classify_large(input_path, output_path, trajectory=None, params=None, tile_m=DEFAULT_STRIP_M, overlap_m=5.0,
+def classify_large(input_path, output_path, trajectory=None, params=None, tile_m=None, overlap_m=5.0,
                    scheduler=None, progress=None, overwrite=True, work_dir=None, chunk_points=1_000_000):
     """Classify a LAS/LAZ of any size strip by strip; write the classified cloud.
 
@@ -237,9 +263,10 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
     input_path, output_path : str
     trajectory : str or Trajectory, optional
     params : ClassifierParams, optional
-    tile_m : float
-        Strip width in metres (default 60: about 1-2 M points of a mobile street scan,
-        which the classifier handles in 2-3 GB).
+    tile_m : float, optional
+        Strip width in metres (default :func:`default_strip_m`: 120 m, about 1.7 M points
+        of a mobile street scan, which the classifier handles in 2.5 GB; narrower where the
+        scan is too dense for the memory available).
     overlap_m : float
         Buffer each strip sees beyond its borders (default 5 m: more than the 1 m curb
         profile bins, the 2 m ramp runs and a flight of stairs, so objects at a border are
@@ -260,6 +287,8 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
     from .executor import run_tasks
     from .io.las import ClassifiedLayout, _header_crs_wkt
 
+    if tile_m is None:
+        tile_m = default_strip_m(input_path, overlap_m)
     if not tile_m > 0:
         raise InputError(f"tile_m must be > 0 m, got {tile_m}")
     if not 0 <= overlap_m < tile_m / 2:
@@ -313,7 +342,8 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
     finally:
         shutil.rmtree(work, ignore_errors=True)
     log_lines = [f"strip {i + 1}: {m}" for i, msgs in enumerate(messages) for m in msgs]
-    return {"points": int(n), "strips": len(strips), "regions_joined": int(joined), "seconds": seconds,
+    return {"points": int(n), "strips": len(strips), "strip_m": float(tile_m), "regions_joined": int(joined),
+            "seconds": seconds,
             "class_counts": np.bincount(cls, minlength=256), "messages": log_lines}
 
 
@@ -351,7 +381,7 @@ def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=
     if tile_m or scheduler or guard:
         t0 = time.perf_counter()
         res = classify_large(input_path, output_path, trajectory=trajectory, params=params,
-                             tile_m=tile_m or DEFAULT_STRIP_M, overlap_m=overlap_m, scheduler=scheduler,
+                             tile_m=tile_m, overlap_m=overlap_m, scheduler=scheduler,
                              progress=progress, overwrite=overwrite)
         return dict(res, seconds=time.perf_counter() - t0, stage_seconds={}, guard=guard)
     from .classify import classify_file

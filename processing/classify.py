@@ -72,7 +72,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             "the class in 'classification' and the segmentation in the extra dimension 'region'. Defaults "
             "are the paper's (Table 4); the advanced parameters and a JSON/TOML configuration file override "
             "them.\n\n"
-            "Large files: a strip width (advanced, metres; 60 holds 1-2 M points of a street scan) classifies "
+            "Large files: a strip width (advanced, metres; 120 holds about 1.7 M points of a street scan) classifies "
             "the file strip by strip with 5 m of context on each side and stitches the regions across the "
             "borders, so memory is set by the strip, not the file. A Dask scheduler address "
             "(tcp://host:8786) classifies the strips on that cluster; its workers need Urban Ground and must "
@@ -147,13 +147,13 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
         strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
-        from ..core.stream import DEFAULT_STRIP_M, classify_scan
+        from ..core.stream import classify_scan, default_strip_m
 
         res = core_call(classify_scan, path, out, trajectory=trajectory, params=params, tile_m=strip_m,
                         scheduler=scheduler, progress=progress_callback(feedback),
                         worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context),
                         on_guard=lambda reason: feedback.pushWarning(self.tr(
-                            f"{reason}: classifying it in {DEFAULT_STRIP_M:g} m strips (see the strip width).")))
+                            f"{reason}: classifying it in {default_strip_m(path):g} m strips (see the strip width).")))
         for msg in res["messages"]:
             feedback.pushInfo(msg)
         for stage, sec in res["stage_seconds"].items():

@@ -455,6 +455,59 @@ def test_floor_points_tell_a_floor_from_a_face():
         floor_points(np.zeros((4, 2)))
 
 
+def test_floor_points_match_the_span_of_the_nine_cells_by_hand():
+    """The sparse-cell floor test against a dense brute force on a small cloud: each point's
+    z span over the points of its cell and the eight around it."""
+    from urban_ground.core.geometry import floor_points
+
+    rng = np.random.default_rng(3)
+    xyz = np.column_stack([rng.uniform(0, 0.4, 600), rng.uniform(0, 0.3, 600), rng.normal(0, 0.002, 600)])
+    xyz[rng.random(600) < 0.01, 2] += 0.1  # spikes: their neighbourhoods are no floor
+    cell = 0.025
+    ij = np.floor((xyz[:, :2] - xyz[:, :2].min(axis=0)) / cell).astype(int)
+    near = (np.abs(ij[:, None, 0] - ij[None, :, 0]) <= 1) & (np.abs(ij[:, None, 1] - ij[None, :, 1]) <= 1)
+    z = np.broadcast_to(xyz[:, 2], near.shape)
+    span = np.where(near, z, -np.inf).max(axis=1) - np.where(near, z, np.inf).min(axis=1)
+    expected = span <= 0.02
+    assert 0.05 < expected.mean() < 0.95  # both answers occur
+    np.testing.assert_array_equal(floor_points(xyz, cell_m=cell, max_spread_m=0.02), expected)
+    assert floor_points(xyz[:1]).tolist() == [True]
+
+
+def test_group_sorted_is_a_sort_by_key_then_value():
+    from urban_ground.core.geometry import group_median, group_sorted
+
+    rng = np.random.default_rng(5)
+    keys = rng.integers(-3, 40, 5000)
+    values = rng.integers(0, 20, 5000) / 4.0  # many equal values within a key
+    values[::97] = np.nan
+    order = np.lexsort((values, keys))
+    uniq, start, count, sorted_values = group_sorted(keys, values)
+    np.testing.assert_array_equal(uniq, np.unique(keys))
+    np.testing.assert_array_equal(count, [np.sum(keys == k) for k in uniq])
+    np.testing.assert_array_equal(start, np.concatenate([[0], np.cumsum(count)[:-1]]))
+    np.testing.assert_array_equal(sorted_values, values[order])
+    finite = np.isfinite(values)
+    u, med = group_median(keys[finite], values[finite], upper=False)
+    np.testing.assert_allclose(med, [np.median(values[finite][keys[finite] == k]) for k in u])
+    assert [len(a) for a in group_sorted(np.zeros(0, int), np.zeros(0))] == [0, 0, 0, 0]
+
+
+def test_ground_variance_in_chunks_is_the_variance_of_the_whole_query():
+    """Alg. 5's k-neighbour variance computed chunk by chunk (knn keep=) against the PCA of
+    the full (N, k) neighbour table."""
+    rng = np.random.default_rng(11)
+    xyz = np.concatenate([grid(0, 3, 0, 3, 0.05, noise=0.004), wall(0, 3, 1.5, 0.0, 0.15, 0.03)])
+    xyz += [3.0e5, 4.6e6, 40.0]  # map coordinates: the variance is taken about the centre
+    xyz[:, :2] += rng.uniform(-0.01, 0.01, (len(xyz), 2))
+    nb_small, variance = knn(xyz, 60, keep=8, chunk=700)
+    full = knn(xyz, 60)
+    np.testing.assert_array_equal(nb_small.index, full.index[:, :8])
+    _, residual = pca_normals(xyz, full.index)
+    np.testing.assert_allclose(variance, residual, rtol=1e-4, atol=1e-6)
+    assert variance.max() > 10 * np.median(variance)  # the curb-like step stands out
+
+
 def test_grid_levels_reach_bridges_gaps_but_not_steps():
     from urban_ground.core.geometry import grid_levels
 

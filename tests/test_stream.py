@@ -149,7 +149,7 @@ def test_qgis_process_classify_in_strips(small_scene, whole, tmp_path, qgis_proc
 
 
 def test_a_file_too_big_for_memory_is_classified_in_strips(small_scene, tmp_path, cli, monkeypatch):
-    from urban_ground.core.stream import memory_needed_mb, too_big_for_memory
+    from urban_ground.core.stream import default_strip_m, memory_needed_mb, too_big_for_memory
 
     _, paths = small_scene
     n = laspy.open(paths["scene"]).header.point_count
@@ -160,5 +160,28 @@ def test_a_file_too_big_for_memory_is_classified_in_strips(small_scene, tmp_path
     out = tmp_path / "guarded.laz"
     result = cli("classify", paths["scene"], "--trajectory", paths["trajectory"], "--output", out)
     assert result.returncode == 0, result.stderr
-    assert "60 m strips" in result.stderr and "strips" in result.stdout
+    # the scene is shorter than one strip, and half the memory it needs is available: the
+    # strips narrow until one fits (or reach the narrowest), and the note says how wide
+    width = default_strip_m(paths["scene"], 5.0)
+    assert width < 120
+    assert f"{width:g} m strips" in result.stderr and "strips" in result.stdout
     assert len(laspy.read(out).points) == n
+
+
+@pytest.mark.parametrize("memory_mb, width_m", [(400, 120.0), (270, 30.0), (100, 15.0)])
+def test_default_strip_width_narrows_for_a_dense_scan(tmp_path, monkeypatch, memory_mb, width_m):
+    """120 m strips unless a strip of the file's mean density would not fit in the memory
+    available; then halved, down to 15 m. 200 000 points over 1 km: a 120 m strip with its
+    2 x 5 m of context holds 26 000 points, about 235 MB by stream.memory_needed_mb."""
+    from urban_ground.core.stream import DEFAULT_STRIP_M, default_strip_m, memory_needed_mb
+
+    rng = np.random.default_rng(2)
+    header = laspy.LasHeader(point_format=3, version="1.2")
+    header.scales, header.offsets = [0.001] * 3, [0.0] * 3
+    las = laspy.LasData(header)
+    las.x, las.y, las.z = rng.uniform(0, 1000, 200_000), rng.uniform(0, 20, 200_000), np.zeros(200_000)
+    path = tmp_path / "long.las"
+    las.write(path)
+    assert DEFAULT_STRIP_M == 120.0 and 230 < memory_needed_mb(26_000) < 240
+    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", str(memory_mb))
+    assert default_strip_m(path, overlap_m=5.0) == width_m

@@ -58,6 +58,7 @@ def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
     index = np.empty((n, stored), dtype=np.int32)
     distance = np.empty((n, stored), dtype=np.float32)
     residual = np.empty(n, dtype=np.float32) if keep is not None else None
+    x32 = _centred_f32(xyz) if keep is not None else None
     for start in range(0, n, chunk):
         d, i = tree.query(xyz[start:start + chunk], k=k + 1, workers=-1)
         # the first neighbour is the point itself (or a duplicate at distance 0)
@@ -65,7 +66,7 @@ def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
         distance[start:start + chunk] = d[:, 1:stored + 1]
         if keep is not None:
             rows = np.arange(start, min(start + chunk, n))
-            residual[start:start + chunk] = pca_normals(xyz, i[:, 1:].astype(np.int32), rows=rows, vectors=False)[1]
+            residual[start:start + chunk] = _pca(x32, i[:, 1:].astype(np.int32), 20_000, None, rows, False)[1]
         if progress:
             progress(min(1.0, (start + chunk) / n))
     nb = Neighbourhood(tree=tree, index=index, distance=distance)
@@ -103,14 +104,23 @@ def pca_normals(xyz, index, chunk=20_000, weights=None, rows=None, vectors=True)
     normals : ndarray (M, 3) float32, unit, oriented with n_z >= 0 (or None)
     residual : ndarray (M,) float32
     """
+    return _pca(_centred_f32(xyz), index, chunk, weights, rows, vectors)
+
+
+def _centred_f32(xyz):
+    """(3, N) float32 coordinates relative to the cloud's centre: 0.1 mm at 1 km, and the
+    PCA's offsets are taken between points metres apart, where float32 is exact to a
+    micrometre. O(N): computed once per cloud, not once per chunk of queries."""
+    xyz = np.asarray(xyz)
+    return np.ascontiguousarray((xyz - xyz.mean(axis=0)).astype(np.float32).T)
+
+
+def _pca(x32, index, chunk, weights, rows, vectors):
+    """:func:`pca_normals` on the coordinates of :func:`_centred_f32`."""
     from ..parallel import map_chunks
 
-    xyz = np.asarray(xyz)
     n = len(index)
     rows = np.arange(n) if rows is None else np.asarray(rows)
-    # float32 relative to the cloud's centre: 0.1 mm at 1 km, and the offsets below are
-    # taken between points metres apart, where float32 is exact to a micrometre
-    x32 = np.ascontiguousarray((xyz - xyz.mean(axis=0)).astype(np.float32).T)  # (3, N)
     normals = np.empty((n, 3), dtype=np.float32) if vectors else None
     residual = np.empty(n, dtype=np.float32)
     upper_i, upper_j = np.triu_indices(3)

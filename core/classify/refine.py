@@ -97,6 +97,14 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
     station = np.concatenate([[0.0], np.cumsum(seglen)])
     at = np.unique(np.concatenate([np.arange(0.0, station[-1], step_m), [station[-1]]]))
     t = np.column_stack([np.interp(at, station, trajectory[:, i]) for i in range(3)])
+    # only the points near the trajectory can be hits: a tree of the few samples finds them
+    # (a superset: the bound is a little larger than the radius), and the ball query runs
+    # on a tree of those instead of one of every candidate point
+    near, _ = cKDTree(t[:, :2]).query(xyz[pts, :2], k=1, distance_upper_bound=radius_m * (1 + 1e-6) + 1e-9,
+                                      workers=-1)
+    pts = pts[np.isfinite(near)]
+    if len(pts) == 0:
+        return np.zeros(0, dtype=np.int32)
     tree = cKDTree(xyz[pts, :2])
     hits = tree.query_ball_point(t[:, :2], r=radius_m, workers=-1)
     sizes = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))

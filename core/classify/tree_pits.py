@@ -70,12 +70,16 @@ def find_tree_pits(xyz, cls, walk_code, other_code, index, distance, min_rise_m=
         return out
     walk_tree = cKDTree(xyz[walk, :2])
     # 1. trunks: other points 0.3-1.2 m above the walkable ground within 1.5 m of them
-    dist, nn = walk_tree.query(xyz[other, :2], k=8, distance_upper_bound=1.5)
+    dist, nn = walk_tree.query(xyz[other, :2], k=8, distance_upper_bound=1.5, workers=-1)
     has = np.isfinite(dist)
-    zw = np.where(has, xyz[walk[np.minimum(nn, len(walk) - 1)], 2], np.nan)
-    ground = np.nanmedian(np.where(has.any(axis=1)[:, None], zw, 0.0), axis=1)
+    # the median of each row's found neighbours (NaN sorts last: the middle of the first
+    # n_found values; np.nanmedian's masked arrays took a quarter of this function's time)
+    z_sorted = np.sort(np.where(has, xyz[walk[np.minimum(nn, len(walk) - 1)], 2], np.nan), axis=1)
+    n_found = has.sum(axis=1)
+    rows = np.arange(len(other))
+    ground = 0.5 * (z_sorted[rows, np.maximum(n_found - 1, 0) // 2] + z_sorted[rows, np.maximum(n_found // 2, 0)])
     h = xyz[other, 2] - ground
-    band = other[has.any(axis=1) & (h > 0.3) & (h < 1.2)]
+    band = other[(n_found > 0) & (h > 0.3) & (h < 1.2)]
     if len(band) < 20:
         return out
     labels = np.full(len(cls), -1, dtype=np.int32)
