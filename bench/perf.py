@@ -1,7 +1,7 @@
 """Speed and memory of the classifier by scene size, against the cost of one neighbour search.
 
     .venv/bin/python -P bench/perf.py [--sizes 0.5,1.6,5,16] [--runs 3] [--json bench/perf.json]
-                                      [--workdir DIR] [--strips-above 10] [--strip-m 60]
+                                      [--workdir DIR] [--strips-above 10] [--strip-m 120]
 
 For each size (millions of points) a generated street scene of that size is written
 once (cached in --workdir); then each run is a fresh process (so its peak RSS is its own)
@@ -9,7 +9,7 @@ that reads the scene and:
 
 * classifies it with its trajectory (``classify_points``, the whole pipeline in memory;
   above ``--strips-above`` M points, ``stream.classify_large`` in strips of ``--strip-m``
-  (default 60 m), the way a file larger than memory is processed) and times every stage;
+  (default 120 m), the way a file larger than memory is processed) and times every stage;
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
@@ -97,9 +97,10 @@ def main():
     ap.add_argument("--strips-above", type=float, default=10.0,
                     help="above this many million points classify in strips (default 10: the 16 M scene "
                          "would need ~20 GB in one piece, most of this machine)")
-    ap.add_argument("--strip-m", type=float, default=60.0,
-                    help="strip width of the sizes classified in strips, m (default 60, the product's default; "
-                         "each strip also reads 5 m of context on both sides)")
+    ap.add_argument("--strip-m", type=float, default=120.0,
+                    help="strip width of the sizes classified in strips, m (default 120, the product's default "
+                         "on this machine, stream.default_strip_m; each strip also reads 5 m of context on both "
+                         "sides)")
     ap.add_argument("--runs-strips", type=int, default=1, help="runs of the sizes classified in strips (default 1)")
     ap.add_argument("--json", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "perf.json"))
     ap.add_argument("--workdir", default=os.path.join(tempfile.gettempdir(), "urban_ground_perf"))
