@@ -508,6 +508,29 @@ def test_ground_variance_in_chunks_is_the_variance_of_the_whole_query():
     assert variance.max() > 10 * np.median(variance)  # the curb-like step stands out
 
 
+@pytest.mark.parametrize("share", [0.02, 0.3, 0.9])
+def test_components_within_few_or_many_labelled_points_are_the_whole_graphs(share):
+    """connected_components_within works on the labelled points only when they are few:
+    same components, same numbering as scipy's on the whole graph."""
+    from scipy import sparse
+    from scipy.sparse import csgraph
+
+    rng = np.random.default_rng(int(share * 100))
+    xyz = rng.uniform(0, 4, (6000, 3)) * [1, 1, 0.05]
+    nb = knn(xyz, 12)
+    labels = np.where(rng.random(len(xyz)) < share, rng.integers(0, 3, len(xyz)), -1)
+    radius = rng.uniform(0.03, 0.12, len(xyz)).astype(np.float32)
+    limit = np.maximum(radius[:, None], radius[nb.index])
+    keep = (nb.distance < limit) & (labels[nb.index] == labels[:, None]) & (labels >= 0)[:, None]
+    rows = np.repeat(np.arange(len(xyz)), keep.sum(axis=1))
+    graph = sparse.csr_matrix((np.ones(len(rows)), (rows, nb.index[keep])), shape=(len(xyz), len(xyz)))
+    expected = csgraph.connected_components(graph, directed=False)[1]
+    expected[labels < 0] = -1
+    comp = seg.connected_components_within(labels, nb.index, nb.distance, radius)
+    assert len(np.unique(comp[comp >= 0])) > 10
+    np.testing.assert_array_equal(comp, expected)
+
+
 def test_grid_levels_reach_bridges_gaps_but_not_steps():
     from urban_ground.core.geometry import grid_levels
 

@@ -133,6 +133,8 @@ def connected_components_within(labels, index, distance, radius):
     n = len(labels)
     r = np.asarray(radius, dtype=np.float32)
     valid = labels >= 0
+    if valid.sum() < n // 2:
+        return _components_of_few(labels, valid, index, distance, r)
 
     def edges(sl):
         # the kept neighbours of a chunk of rows, row-major: they are already the CSR
@@ -153,6 +155,41 @@ def connected_components_within(labels, index, distance, radius):
     _, comp = csgraph.connected_components(graph, directed=False)
     comp = comp.astype(np.int32)
     comp[~valid] = -1
+    return comp
+
+
+def _components_of_few(labels, valid, index, distance, r):
+    """connected_components_within when few points are labelled (a curb band, trunk
+    candidates, the cut columns of a wall): the graph of the labelled points only, its
+    components numbered as on the whole graph, where every unlabelled point is a
+    component of its own (scipy numbers components by their lowest point)."""
+    from ..parallel import map_chunks
+
+    rows = np.flatnonzero(valid)
+    position = np.full(len(labels), -1, dtype=np.int64)
+    position[rows] = np.arange(len(rows))
+
+    def edges(sl):
+        own = rows[sl]
+        nbr = index[own]
+        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
+        # a neighbour with the same label is labelled too
+        keep = (distance[own] < limit) & (labels[nbr] == labels[own][:, None])
+        return keep.sum(axis=1), position[nbr[keep]]
+
+    comp = np.full(len(labels), -1, dtype=np.int32)
+    if len(rows) == 0:
+        return comp
+    parts = map_chunks(edges, len(rows), 100_000)
+    indptr = np.zeros(len(rows) + 1, dtype=np.int64)
+    np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
+    cols = np.concatenate([p[1] for p in parts]).astype(np.int32)
+    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr.astype(np.int32)), shape=(len(rows), len(rows)))
+    _, sub = csgraph.connected_components(graph, directed=False)
+    # component c starts at labelled point p_c, full index rows[p_c]: the unlabelled points
+    # before it, rows[p_c] - p_c, are as many components numbered before it
+    _, first = np.unique(sub, return_index=True)
+    comp[rows] = sub + (rows[first] - first)[sub]
     return comp
 
 
