@@ -604,6 +604,26 @@ def test_sparse_stairs_direction_from_the_risers():
         assert before.riser[riser].mean() < 0.95  # 0.89 found, or no stair at all
 
 
+def test_sparse_stairs_tread_lines_at_a_riser_are_tread():
+    """Scan lines cross the treads every 5 cm: some fall inside a riser's 4 cm band, at the
+    nosing or the foot. Those more than face_edge_m off the riser's plane are tread; with
+    the whole band as riser (face_edge_m=None) they were riser."""
+    from urban_ground.core.classify.sparse_stairs import detect_sparse_stairs
+
+    xyz, true = _sparse_stair(np.random.default_rng(11))
+    tread, riser = true == C.TREAD, true == C.RISER
+    u = xyz[:, 0] - 0.34 * np.round(xyz[:, 0] / 0.34)  # offset from the nearest riser's plane
+    edge_lines = tread & (np.abs(u) > 0.02) & (np.abs(u) < 0.04)
+    assert edge_lines.sum() > 20
+    whole_band = detect_sparse_stairs(xyz, np.ones(len(xyz), bool), face_edge_m=None)
+    found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
+    assert whole_band.riser[edge_lines].mean() > 0.8
+    assert found.tread[edge_lines].mean() > 0.9 and not found.riser[edge_lines].any()
+    assert found.riser[riser].mean() >= whole_band.riser[riser].mean() - 0.01  # the faces stay risers
+    with pytest.raises(ValueError, match="face_edge_m"):
+        detect_sparse_stairs(xyz, np.ones(len(xyz), bool), face_edge_m=-0.01)
+
+
 def test_sparse_stairs_porch_is_tread_terrace_is_not():
     """The level above the top riser is a porch (tread) when it ends 1.3 m behind it, at a
     door; when it goes on for 4 m it is a terrace, public ground."""

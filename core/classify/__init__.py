@@ -444,7 +444,8 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
             sparse = detect_sparse_stairs(xyz, cand,
                                           riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
                                           min_on_profile=params.sparse_stair_min_fit,
-                                          porch_max_depth_m=params.stair_landing_max_m, avoid=avoid)
+                                          porch_max_depth_m=params.stair_landing_max_m, avoid=avoid,
+                                          face_edge_m=params.sparse_stair_face_edge_m)
             _add_stairs(cls, labels, sparse)
             n_sparse += sparse.n_stairs
             n_tread += int(sparse.tread.sum())

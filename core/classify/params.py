@@ -190,6 +190,14 @@ class ClassifierParams:
     it a stair. The far stairs of the benchmark fit 0.78-0.95; a rough 42 % bank (bushes,
     tests/test_classify_steps.py) fits 0.33-0.51 by chance, as points spread at random fall
     in the profile's bands; a candidate of 0.61 in the plaza scene was no stair."""
+    sparse_stair_face_edge_m: float = 0.015
+    """Where a sparse stair's riser band (4 cm either side of a riser's plane) meets a
+    tread, a point at the tread's level farther than this from the plane is tread, not
+    riser: the scan line just behind a nosing or before a riser's foot. Three times the
+    range noise of a mobile scanner (about 5 mm). At 20 m a tread is a few scan lines, and
+    with the whole band as riser plaza 1 and 2 lost a quarter of a far flight's tread
+    points. Benchmark (bench/accuracy.py): tread F1 92.45 -> 93.12 and riser 89.95 -> 90.19
+    against the whole band; 0.04 gives the whole band."""
     sparse_stairs_without_walls: bool = True
     """A second pass of the sparse stairs leaves out the points of high vertical elements
     (walls, facades): a stair in a recess between walls otherwise has 3 x 3 windows that
@@ -301,6 +309,8 @@ class ClassifierParams:
             "curb_face_foot_front_m": (0 <= self.curb_face_foot_front_m <= self.curb_face_column_m,
                                        "0 <= curb_face_foot_front_m <= curb_face_column_m"),
             "sparse_stair_min_fit": (0 < self.sparse_stair_min_fit <= 1, "0 < sparse_stair_min_fit <= 1"),
+            "sparse_stair_face_edge_m": (0 <= self.sparse_stair_face_edge_m <= 0.2,
+                                         "0 <= sparse_stair_face_edge_m <= 0.2"),
             "walk_level_reach_cells": (1 <= self.walk_level_reach_cells <= 10, "1 <= walk_level_reach_cells <= 10"),
             "walk_level_min_share": (0 < self.walk_level_min_share <= 1, "0 < walk_level_min_share <= 1"),
             "walk_level_coarse_cell_m": (0 <= self.walk_level_coarse_cell_m <= 5, "0 <= walk_level_coarse_cell_m <= 5"),

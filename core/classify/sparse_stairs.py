@@ -166,6 +166,16 @@ def _on_levels(z, h, z0, step, k_riser, near_riser, tread_tolerance_m):
     return on_tread, on_riser
 
 
+def _face(on_tread, on_riser, u, u0, d, k_riser, edge_m):
+    """The riser points of a profile where the riser band meets a tread: a point on both
+    stays on the face only within *edge_m* (m, horizontal) of the riser's plane (None:
+    the whole band). The tread level is the one on the point's side of the plane
+    (:func:`_profile_frame`), so this takes the foot's and the nosing's tread lines off the face."""
+    if edge_m is None:
+        return on_riser
+    return on_riser & ~(on_tread & (np.abs(u - u0 - k_riser * d) > edge_m))
+
+
 def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
     """The riser height that puts most points on the step profile of going *d* and phase *u0*.
 
@@ -221,7 +231,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                          rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
                          min_area_m2=0.5, min_points=60, min_on_profile=0.7, min_risers=3,
                          riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0,
-                         extend_to_footprint=True, refine_direction=True, porch_max_depth_m=2.0):
+                         extend_to_footprint=True, refine_direction=True, porch_max_depth_m=2.0,
+                         face_edge_m=0.015):
     """Find sparse stairs among the *candidate* points by fitting a step profile.
 
     Parameters
@@ -270,6 +281,12 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         riser: an entrance stair's landing ends at a door; a level that goes on (a terrace,
         a plaza's upper part) stays public ground. The deepest landing (stair_landing_max_m).
         Benchmark first pass: tread points 446 -> 575 true, 10 -> 12 false. None: no porch.
+    face_edge_m : float or None
+        A point at a tread's level within *riser_tolerance_m* of a riser's plane is on
+        the riser's edge (its foot or its nosing) only within this distance of the plane;
+        farther, on the tread side, it is tread. None: the whole band is riser. (At 20 m
+        a tread is a few scan lines, its front line often inside the band: plaza 1 and 2
+        lost a quarter of a far flight's tread points to its risers.)
     refine_direction : bool
         Turn the ascent by the risers' tilt (least squares u = u0 + k d + tilt v over the
         face points) when the flight is over 1 m wide: the cells' mean gradient is off by
@@ -282,6 +299,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     """
     if xyz.ndim != 2 or xyz.shape[1] != 3:
         raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
+    if face_edge_m is not None and not face_edge_m >= 0:
+        raise ValueError(f"face_edge_m must be >= 0 m or None, got {face_edge_m}")
     if not (0 < riser_min_m < riser_max_m) or not (0 < going_min_m < going_max_m):
         raise ValueError("riser and going ranges must be positive and increasing")
     n = len(xyz)
@@ -393,7 +412,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         # 4. labels: risers between the lowest and highest riser found, treads between
         k_lo, k_hi = ks.min(), ks.max()
         # a point near a riser's plane between its levels is on the face, also at its edges
-        r_sel = on_riser & (k_riser >= k_lo) & (k_riser <= k_hi)
+        r_sel = _face(on_tread, on_riser, u, u0, d, k_riser, face_edge_m) & (k_riser >= k_lo) & (k_riser <= k_hi)
         t_sel = on_tread & (step > k_lo) & (step <= k_hi) & ~r_sel
         sid = len(per_stair)
         riser_pt[members[r_sel]] = True
@@ -427,7 +446,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                                  & (u_all <= u0 + k_hi * d + riser_tolerance_m) & (stair_pt < 0))
             e_step, e_k, e_near = _profile_frame(u_all[box], d, u0, riser_tolerance_m)
             e_tread, e_riser = _on_levels(z[box], h, z0, e_step, e_k, e_near, tread_tolerance_m)
-            e_r = e_riser & (e_k >= k_lo) & (e_k <= k_hi)
+            e_r = (_face(e_tread, e_riser, u_all[box], u0, d, e_k, face_edge_m) & (e_k >= k_lo)
+                   & (e_k <= k_hi))
             e_t = e_tread & (e_step > k_lo) & (e_step <= k_hi) & ~e_r
             riser_pt[box[e_r]] = True
             tread_pt[box[e_t]] = True
