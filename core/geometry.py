@@ -37,11 +37,11 @@ def resample_polyline(path, step_m):
 
 
 def group_sorted(keys, values):
-    """*values* sorted by key, then by value, with where each key's run starts; one sort.
+    """*values* sorted by key, then by value, with where each key's run starts.
 
     Returns ``(unique_keys, start, count, sorted_values)``: the values of key
     ``unique_keys[g]`` are ``sorted_values[start[g]:start[g] + count[g]]``, ascending, so
-    any order statistic of a group is one index. O(N log N).
+    any order statistic of a group is one index. O(N log N): two argsorts.
     """
     # by value, then stably by key: the order of np.lexsort((values, keys)) up to ties of
     # equal values (which return the same arrays), a fifth faster
@@ -147,7 +147,7 @@ def floor_points(xyz, cell_m=0.025, max_spread_m=0.02):
     -------
     ndarray (N,) bool
 
-    O(N log N) (one sort, nine binary searches).
+    O(N log N) (one sort, eight binary searches).
     """
     if xyz.ndim != 2 or xyz.shape[1] != 3:
         raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
