@@ -42,7 +42,7 @@ _MEMORY_SHARE = 0.8
 #: strip width when strips are used without one being given: about 1.7 M points of a
 #: street scan (2.4 GB peak). Each strip also reads its *overlap_m* of context on both
 #: sides, which 120 m strips pay with 8 % more points and 60 m strips with 17 %
-#: (bench/perf.py, 16 M points: 1.10x against 1.25x the per-point cost of one 1.6 M piece).
+#: (bench/perf.py --sizes 16 --strip-m: 16.4 M points in 337 s against 382 s).
 #: :func:`default_strip_m` narrows it for a scan too dense for this machine's memory.
 DEFAULT_STRIP_M = 120.0
 #: the narrowest strip :func:`default_strip_m` chooses
