@@ -133,63 +133,47 @@ def connected_components_within(labels, index, distance, radius):
     n = len(labels)
     r = np.asarray(radius, dtype=np.float32)
     valid = labels >= 0
-    if valid.sum() < n // 2:
-        return _components_of_few(labels, valid, index, distance, r)
+    # the graph's nodes: every point, or only the labelled ones when they are fewer than
+    # half (a curb band, trunk candidates, a wall's cut columns), which saves gathering the
+    # neighbours of points that have no edges
+    few = valid.sum() < n // 2
+    nodes = np.flatnonzero(valid) if few else None
+    m = len(nodes) if few else n
+    comp = np.full(n, -1, dtype=np.int32)
+    if m == 0:
+        return comp
+    if few:
+        node_of = np.full(n, -1, dtype=np.int64)
+        node_of[nodes] = np.arange(m)
 
     def edges(sl):
-        # the kept neighbours of a chunk of rows, row-major: they are already the CSR
+        # the kept neighbours of a chunk of nodes, row-major: they are already the CSR
         # layout, so no (row, col) list is built and nothing is sorted
-        nbr = index[sl]
-        limit = np.maximum(r[sl][:, None], r[nbr]) if r.ndim else r
-        keep = (distance[sl] < limit) & (labels[nbr] == labels[sl][:, None]) & valid[sl][:, None]
-        return keep.sum(axis=1), nbr[keep]
+        own = nodes[sl] if few else sl
+        nbr = index[own]
+        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
+        keep = (distance[own] < limit) & (labels[nbr] == labels[own][:, None]) & valid[own][:, None]
+        return keep.sum(axis=1), (node_of[nbr[keep]] if few else nbr[keep])
 
-    parts = map_chunks(edges, n, 100_000)
-    indptr = np.zeros(n + 1, dtype=np.int64)
+    parts = map_chunks(edges, m, 100_000)
+    indptr = np.zeros(m + 1, dtype=np.int64)
     np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
     cols = np.concatenate([p[1] for p in parts]).astype(np.int32, copy=False)
     del parts  # (the chunks' copies of the columns)
     if indptr[-1] < np.iinfo(np.int32).max:
         indptr = indptr.astype(np.int32)
-    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr), shape=(n, n))
-    _, comp = csgraph.connected_components(graph, directed=False)
-    comp = comp.astype(np.int32)
-    comp[~valid] = -1
-    return comp
-
-
-def _components_of_few(labels, valid, index, distance, r):
-    """connected_components_within when few points are labelled (a curb band, trunk
-    candidates, the cut columns of a wall): the graph of the labelled points only, its
-    components numbered as on the whole graph, where every unlabelled point is a
-    component of its own (scipy numbers components by their lowest point)."""
-    from ..parallel import map_chunks
-
-    rows = np.flatnonzero(valid)
-    position = np.full(len(labels), -1, dtype=np.int64)
-    position[rows] = np.arange(len(rows))
-
-    def edges(sl):
-        own = rows[sl]
-        nbr = index[own]
-        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
-        # a neighbour with the same label is labelled too
-        keep = (distance[own] < limit) & (labels[nbr] == labels[own][:, None])
-        return keep.sum(axis=1), position[nbr[keep]]
-
-    comp = np.full(len(labels), -1, dtype=np.int32)
-    if len(rows) == 0:
-        return comp
-    parts = map_chunks(edges, len(rows), 100_000)
-    indptr = np.zeros(len(rows) + 1, dtype=np.int64)
-    np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
-    cols = np.concatenate([p[1] for p in parts]).astype(np.int32)
-    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr.astype(np.int32)), shape=(len(rows), len(rows)))
+    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr), shape=(m, m))
     _, sub = csgraph.connected_components(graph, directed=False)
-    # component c starts at labelled point p_c, full index rows[p_c]: the unlabelled points
-    # before it, rows[p_c] - p_c, are as many components numbered before it
+    if not few:
+        comp[:] = sub
+        comp[~valid] = -1
+        return comp
+    # numbered as on the graph of every point, where each unlabelled point is a component
+    # of its own (scipy numbers components by their lowest node): component c starts at
+    # node p_c, point nodes[p_c], and the nodes[p_c] - p_c unlabelled points before it are
+    # as many components numbered before it
     _, first = np.unique(sub, return_index=True)
-    comp[rows] = sub + (rows[first] - first)[sub]
+    comp[nodes] = sub + (nodes[first] - first)[sub]
     return comp
 
 

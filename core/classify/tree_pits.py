@@ -77,7 +77,7 @@ def find_tree_pits(xyz, cls, walk_code, other_code, index, distance, min_rise_m=
     z_sorted = np.sort(np.where(has, xyz[walk[np.minimum(nn, len(walk) - 1)], 2], np.nan), axis=1)
     n_found = has.sum(axis=1)
     rows = np.arange(len(other))
-    ground = 0.5 * (z_sorted[rows, np.maximum(n_found - 1, 0) // 2] + z_sorted[rows, np.maximum(n_found // 2, 0)])
+    ground = 0.5 * (z_sorted[rows, np.maximum(n_found - 1, 0) // 2] + z_sorted[rows, n_found // 2])
     h = xyz[other, 2] - ground
     band = other[(n_found > 0) & (h > 0.3) & (h < 1.2)]
     if len(band) < 20:
