@@ -418,6 +418,84 @@ def test_stairs_from_height_map_the_foot_of_a_wall_is_no_riser():
     assert (found.riser & (true == C.RISER)).sum() == (before.riser & (true == C.RISER)).sum()
 
 
+def test_stairs_from_height_map_terrace_behind_the_top_riser_is_no_riser():
+    """The flight of _stair_cloud climbs to a terrace that goes on: its level is no stair
+    level, so its first scan lines behind the top riser stood above the top tread, with no
+    level over them, like the face of a top riser whose upper level was not seen. A point
+    on a level of a nearby cell is that level's floor (open_top_off_levels)."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15))
+    terrace_edge = (true == C.SIDEWALK) & (xyz[:, 0] > 2.6) & (xyz[:, 0] < 2.8)  # the top riser: x = 2.6
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, open_top_off_levels=False)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1 and found.risers_per_stair == [3]
+    assert before.riser[terrace_edge].sum() >= 20, before.riser[terrace_edge].sum()
+    assert not found.riser[terrace_edge].any()
+    riser = true == C.RISER
+    assert found.riser[riser].sum() >= before.riser[riser].sum() - 2
+
+
+def test_stairs_from_height_map_side_walls_of_a_recess_are_no_riser():
+    """A flight between two walls: at the ends of each riser the walls stand between the
+    riser's two levels too, but their face goes on above the upper level (wall_face)."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), width_m=1.6)
+    walls = []
+    for y_wall in (-0.01, 1.61):
+        X, Z = np.meshgrid(np.arange(1.9, 2.9, 0.03), np.arange(0.0, 1.5, 0.03))
+        walls.append(np.column_stack([X.ravel(), np.full(X.size, y_wall) + rng.normal(0, 0.003, X.size),
+                                      Z.ravel()]))
+    walls = np.concatenate(walls)
+    xyz, true = np.concatenate([xyz, walls]), np.r_[true, np.full(len(walls), C.OTHER)]
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_face=False)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    wall = true == C.OTHER
+    assert before.riser[wall].sum() > 20, before.riser[wall].sum()
+    assert found.riser[wall].sum() < 0.25 * before.riser[wall].sum(), (found.riser[wall].sum(),
+                                                                         before.riser[wall].sum())
+    riser = true == C.RISER
+    assert found.riser[riser].sum() >= 0.95 * before.riser[riser].sum()
+
+
+def test_walk_fragments_behind_a_curb_join_the_sidewalk():
+    """Between parked cars the sidewalk behind a curb is seen in pieces narrower than the
+    passage width: treads to the geometric step, rejected by topology. A piece touching a
+    curb, a curb's height above the road, is sidewalk; one at road level is not."""
+    from urban_ground.core.classify import _walk_fragments
+
+    rng = np.random.default_rng(3)
+
+    def patch(x0, x1, y0, y1, z):
+        x, y = rng.uniform(x0, x1, 400), rng.uniform(y0, y1, 400)
+        return np.column_stack([x, y, np.full(400, z)])
+
+    parts = [patch(0, 10, -3, 3, 0.0),                       # 0 road
+             np.column_stack([rng.uniform(0, 10, 200), np.full(200, 3.0), rng.uniform(0, 0.12, 200)]),  # 1 curb
+             patch(2, 3, 3.05, 3.8, 0.12),                   # 2 sidewalk behind the curb
+             patch(5, 6, 2.2, 2.95, 0.0),                    # 3 road between cars, beside the curb
+             patch(7, 8, 3.05, 3.8, 0.12)]                   # 4 a raised piece not touching the curb
+    xyz = np.concatenate(parts)
+    labels = np.repeat(np.arange(5), [len(q) for q in parts])
+    prelim = np.array(["road", "curb", "tread", "tread", "tread"], dtype=object)
+    final = np.array(["road", "curb", "other", "other", "other"], dtype=object)
+    pairs = np.array([[0, 1], [1, 2], [1, 3], [0, 3]])
+    feat = {"centroid": np.array([xyz[labels == r].mean(axis=0) for r in range(5)]),
+            "area_m2": np.array([60.0, 1.0, 0.75, 0.75, 0.75])}
+    frame = (xyz[:, 0], xyz[:, 1], np.tile([1.0, 0.0], (len(xyz), 1)))
+    out, n = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())
+    assert list(out) == ["road", "curb", "sidewalk", "other", "other"] and n == 1
+    off, n_off = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
+                                 ClassifierParams(walk_fragment_behind_curb=False))
+    assert list(off) == list(final) and n_off == 0
+
+
 @pytest.mark.parametrize("slope", [0.15, 0.25, 0.4])
 def test_stairs_from_height_map_ignores_sloping_ground(slope):
     from urban_ground.core.classify.stairs import detect_stairs

@@ -371,7 +371,10 @@ def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     centroids lie within ``walk_fragment_level_m`` of each other form one surface; its
     rejected regions become sidewalk when the surface holds a verified sidewalk, or when
     it covers at least ``walk_fragment_min_area_m2`` at most ``walk_fragment_max_height_m``
-    above the road (car roofs stand higher). Returns (final, number of regions changed).
+    above the road (car roofs stand higher), or when one of its regions touches a curb
+    and lies ``min_curb_height_m`` or more above the road (``walk_fragment_behind_curb``:
+    the sidewalk behind a curb seen between parked cars). Returns (final, number of
+    regions changed).
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -391,6 +394,7 @@ def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     area = np.bincount(comp, weights=np.where(member, feat["area_m2"], 0.0), minlength=comp.max() + 1)
     has_walk = np.bincount(comp, weights=(member & (final == "sidewalk")).astype(float), minlength=comp.max() + 1) > 0
     ok_height = np.ones(n, dtype=bool)
+    level = None
     road = final == "road"
     if frame is not None and road.any():
         from . import curbs
@@ -405,7 +409,18 @@ def _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
             above = z - level(s_region)
             ok_height = (above > -0.3) & (above < params.walk_fragment_max_height_m)
     big = area[comp] >= params.walk_fragment_min_area_m2
-    change = rejected & (has_walk[comp] | big) & ok_height
+    behind_curb = np.zeros(len(area), dtype=bool)
+    if params.walk_fragment_behind_curb and level is not None:
+        # a narrow fragment on top of a curb is the sidewalk behind it, seen between parked
+        # cars (a tread rises from the sidewalk, never from the curb; a road fragment between
+        # cars lies at road level, under the lowest curb)
+        curb = final == "curb"
+        touches = np.zeros(n, dtype=bool)
+        touches[a[curb[b]]] = True
+        touches[b[curb[a]]] = True
+        raised = touches & rejected & (above >= params.min_curb_height_m)
+        behind_curb[comp[raised]] = True
+    change = rejected & (has_walk[comp] | big | behind_curb[comp]) & ok_height
     final[change] = "sidewalk"
     return final, int(change.sum())
 

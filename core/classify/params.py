@@ -157,6 +157,10 @@ class ClassifierParams:
     stair_porch_max_area_m2)."""
     walk_fragment_max_height_m: float = 1.2
     """...and at most this high above the road (car roofs stand 1.4 m and more)."""
+    walk_fragment_behind_curb: bool = True
+    """A rejected fragment touching a curb, at least min_curb_height_m above the road, is
+    the sidewalk behind the curb (the part seen between parked cars is narrower than the
+    passage width, so the geometric step calls it a tread)."""
     detect_stairs: bool = True
     """Find stairs in a height map of the ground (core/classify/stairs.py): flat levels one
     riser apart, treads between two risers. Catches the small, sparse steps a vehicle scan

@@ -33,6 +33,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from ..geometry import grid_levels, group_sorted, reach_offsets
 
@@ -140,8 +141,8 @@ def _pair_axes(keys, axes, code):
 def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.03, riser_min_m=0.08, riser_max_m=0.22,
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
-                  foot_radius_m=0.02, floor_not_face=True, side_max_cos=0.7, reach_cells=2,
-                  fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True):
+                  foot_radius_m=0.02, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
+                  fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -175,6 +176,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         sloping pavement the same level lies lower in the cells downhill, so with a tread
         above it every pavement point in front of a stair was between a riser's two levels
         (benchmark, this detector's riser points: 916 -> 738 false, 2857 -> 2844 true).
+    open_top_off_levels : bool
+        A point taken for the face of a top riser whose upper level was not seen must not
+        lie on a level of its own or a nearby cell (within point_tolerance_m): the scan
+        line of a terrace or a landing just behind the top riser is that level's floor,
+        not a face whose top is missing (benchmark: the terrace's first scan line was riser
+        in all three street scenes).
     side_max_cos : float or None
         A riser point's climb (from its lower level's cells to its upper level's) must lie
         within arccos(side_max_cos) of the main axis of that riser contact: the side face of
@@ -204,6 +211,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         it is the foot row of a wall (a facade behind a porch or landing) and is neither
         tread nor riser. Benchmark, this detector's riser points: 632 -> 390 false, 3310 ->
         3299 true; its tread points unchanged.
+    wall_face : bool
+        A riser point with a point more than riser_min_m (plus twice point_tolerance_m)
+        above its upper level within foot_radius_m in plan (among its 16 nearest in plan)
+        is on a wall (the side wall of a recessed flight, which the riser's band reaches at
+        its ends), not on a riser: above a riser's face there is only the tread behind its
+        nosing, at the upper level.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -370,6 +383,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     lo_level = np.full(len(idx), -1)
     hi_level = np.full(len(idx), -1)
     tol_pt = point_tolerance_m
+    on_a_level = np.zeros(len(idx), bool)
     for di, dj in _NEIGHBOURS:
         i2 = np.clip(ij[:, 0] + di, 0, shape[0] - 1)
         j2 = np.clip(ij[:, 1] + dj, 0, shape[1] - 1)
@@ -377,6 +391,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         zn = grid[i2, j2]
         ok = lv >= 0
         st = ok & stair_level[np.maximum(lv, 0)]
+        on_a_level |= ok & (np.abs(z - zn) <= tol_pt)
         on = st & (np.abs(z - zn) <= tol_pt)
         tread_pt |= on
         stair_pt[on] = stair_index[lv[on]]
@@ -425,14 +440,21 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     on_stair = (lo_level >= 0) & stair_level[np.maximum(lo_level, 0)]
     open_top = (~tread_pt & on_stair & (hi_level < 0) & (z - best_lo > tol_pt) & (z - best_lo <= riser_max_m)
                 & (cell_top - best_lo <= riser_max_m + tol_pt))
+    if open_top_off_levels:
+        open_top &= ~on_a_level
     riser_pt |= open_top
+    plan_tree = cKDTree(p[:, :2]) if (riser_pt.any() or tread_pt.any()) else None
+    if wall_face and riser_pt.any():
+        # a face that goes on above the upper level is a wall's
+        r = np.flatnonzero(riser_pt & np.isfinite(best_hi))
+        dist, nbrs = plan_tree.query(p[r, :2], k=16, distance_upper_bound=foot_radius_m)
+        z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
+        riser_pt[r[z_nb.max(axis=1) > best_hi[r] + riser_min_m + 2 * tol_pt]] = False
     # the foot of a face: a point at tread height with face points straight above it
     # (within foot_radius_m in plan) is the riser's lowest row, not tread
     cand = np.flatnonzero(tread_pt)
     if len(cand):
-        from scipy.spatial import cKDTree
-
-        dist, nbrs = cKDTree(p[:, :2]).query(p[cand, :2], k=8, distance_upper_bound=foot_radius_m)
+        dist, nbrs = plan_tree.query(p[cand, :2], k=8, distance_upper_bound=foot_radius_m)
         z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
         top = z_nb.max(axis=1)
         foot = (top > z[cand] + 2 * tol_pt)
