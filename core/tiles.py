@@ -100,14 +100,55 @@ def _point_keys(las):
     return np.column_stack([keys, occurrence])
 
 
-def _centre_distance(las):
-    """Distance of each point to the centre of its tile's xy bounding box (m).
+def _keep_deepest(xy, tile_of, run_start, run_length, boxes):
+    """Which copy of each point to keep: the one deepest inside its tile.
 
-    Of the tiles sharing a point, the one whose centre is nearest is the one in which the
-    point lies deepest inside, away from the border between them (for strips and grids).
+    Two tiles that share a point are told apart along the axis on which their centres lie
+    farther apart (x for strips cut across x, y for strips across y, either for a grid):
+    the copy whose tile's two sides on that axis are farther from the point wins. The
+    distance to the tile's centre, used before, counts the other axis too: where a
+    diagonal street makes one strip wider than its neighbour, a point 1.2 m inside one
+    strip and 2.8 m inside the other went to the first (tests/test_audit.py lost a stair
+    so). A copy is kept when it wins against every other copy (ties: the earlier tile).
+
+    Parameters
+    ----------
+    xy : ndarray (M, 2), the points in key order
+    tile_of : ndarray (M,) int, their tiles
+    run_start, run_length : ndarray (R,) int, the runs of equal keys (one per point)
+    boxes : ndarray (T, 4), each tile's xmin, ymin, xmax, ymax
+
+    Returns
+    -------
+    keep : ndarray (M,) bool, one True per run
+
+    Notes
+    -----
+    O(M L^2) for runs of at most L copies (2 in strips, 4 at a grid's corners).
     """
-    x, y = np.asarray(las.x), np.asarray(las.y)
-    return np.hypot(x - 0.5 * (x.min() + x.max()), y - 0.5 * (y.min() + y.max()))
+    keep = np.zeros(len(xy), dtype=bool)
+    keep[run_start[run_length == 1]] = True
+    centre = 0.5 * (boxes[:, :2] + boxes[:, 2:])
+    longest = int(run_length.max(initial=1))
+    for length in range(2, longest + 1):
+        starts = run_start[run_length == length]
+        if not len(starts):
+            continue
+        wins = np.zeros((len(starts), length), dtype=np.int64)
+        for a in range(length):
+            for b in range(length):
+                if a == b:
+                    continue
+                ia, ib = starts + a, starts + b
+                ta, tb = tile_of[ia], tile_of[ib]
+                axis = (np.abs(centre[ta, 1] - centre[tb, 1]) > np.abs(centre[ta, 0] - centre[tb, 0])).astype(int)
+                rows = np.arange(len(starts))
+                pa = xy[ia, axis]
+                depth_a = np.minimum(pa - boxes[ta, axis], boxes[ta, axis + 2] - pa)
+                depth_b = np.minimum(pa - boxes[tb, axis], boxes[tb, axis + 2] - pa)
+                wins[rows, a] += (depth_a > depth_b) | ((depth_a == depth_b) & (ta < tb))
+        keep[starts + np.argmax(wins, axis=1)] = True
+    return keep
 
 
 def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
@@ -128,8 +169,9 @@ def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
     Notes
     -----
     Points of one tile keep their order; a point found in several tiles is kept where it
-    lies nearest its tile's centre (its class there had the most context). Region
-    ids are made unique across tiles (each tile's ids are shifted past the previous ones).
+    lies deepest inside its tile, away from the border between them (its class there had
+    the most context; see :func:`_keep_deepest`). Region ids are made unique across tiles
+    (each tile's ids are shifted past the previous ones).
     """
     if not tile_paths:
         raise InputError("No tiles to merge.")
@@ -147,15 +189,20 @@ def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
                              f"{list(las.point_format.extra_dimension_names)}, unlike the first tile; "
                              f"tiles of one survey must share their point format.")
     keys = np.concatenate([_point_keys(las) for las in tiles])
-    centre_distance = np.concatenate([_centre_distance(las) for las in tiles])
+    boxes = np.array([[float(np.min(las.x, initial=np.inf)), float(np.min(las.y, initial=np.inf)),
+                       float(np.max(las.x, initial=-np.inf)), float(np.max(las.y, initial=-np.inf))] for las in tiles])
+    xy = np.concatenate([np.column_stack([np.asarray(las.x), np.asarray(las.y)]) for las in tiles])
     tile_of = np.concatenate([np.full(len(las.points), i, dtype=np.int32) for i, las in enumerate(tiles)])
     index = np.concatenate([np.arange(len(las.points)) for las in tiles])
-    # sort by key, then nearest tile centre first; the first of each run of equal keys is kept
-    order = np.lexsort((centre_distance, *keys.T[::-1]))
+    # copies of one point: runs of equal keys; of each, the copy deepest inside its tile is kept
+    order = np.lexsort((tile_of, *keys.T[::-1]))
     sorted_keys = keys[order]
     first_of_run = np.ones(len(order), dtype=bool)
     first_of_run[1:] = np.any(sorted_keys[1:] != sorted_keys[:-1], axis=1)
-    kept = np.sort(order[first_of_run])  # back to tile order, then point order
+    run_start = np.flatnonzero(first_of_run)
+    run_length = np.diff(np.r_[run_start, len(order)])
+    chosen = _keep_deepest(xy[order], tile_of[order], run_start, run_length, boxes)
+    kept = np.sort(order[chosen])  # back to tile order, then point order
     header = copy.deepcopy(first.header)  # CRS, scales, offsets, extra dimensions
     header.point_count = 0
     out = laspy.LasData(header)

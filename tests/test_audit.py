@@ -139,10 +139,35 @@ def test_merge_keeps_each_point_once_from_the_tile_it_lies_deepest_in(tmp_path):
     order = np.argsort(np.asarray(merged.gps_time))
     mx = np.asarray(merged.x)[order]
     cls = np.asarray(merged.classification)[order]
-    # an overlap point comes from the tile whose centre is nearer: tile 0 left of 10 m
+    # an overlap point comes from the tile it lies deeper in: tile 0 left of 10 m
     assert np.all(cls[(mx > 8) & (mx < 9.9)] == 11)
     assert np.all(cls[(mx > 10.1) & (mx < 12)] == 64)
     assert set(np.unique(np.asarray(merged["region"]))) == {3, 7}  # region ids unique per tile
+
+
+def test_merge_keeps_the_copy_deepest_inside_across_the_border(tmp_path):
+    """Strips of unequal width (a diagonal street): tile 0 covers y 0-15, tile 1 only y 0-5.
+    A point at x = 9.5 is 2.5 m inside tile 0 (x 0-12) and 1.5 m inside tile 1 (x 8-20);
+    the nearer tile centre (tile 1's, across y) took it before."""
+    from urban_ground.core.tiles import merge_classified
+
+    header = laspy.LasHeader(point_format=6, version="1.4")
+    header.scales = [0.001] * 3
+    paths = []
+    for i, (x0, x1, y1) in enumerate(((0, 12, 15), (8, 20, 5))):
+        gx, gy = np.meshgrid(np.arange(x0, x1 + 1e-9, 0.5), np.arange(0, y1 + 1e-9, 0.5))
+        las = laspy.LasData(header)
+        las.points = laspy.ScaleAwarePointRecord.zeros(gx.size, header=header)
+        las.x, las.y, las.z = gx.ravel(), gy.ravel(), np.zeros(gx.size)
+        las.gps_time = np.round(gx.ravel() * 1000 + gy.ravel(), 3)
+        las.classification = np.full(gx.size, 11 if i == 0 else 64, dtype=np.uint8)
+        paths.append(str(tmp_path / f"t{i}.las"))
+        las.write(paths[-1])
+    merge_classified(paths, str(tmp_path / "merged.las"))
+    merged = laspy.read(str(tmp_path / "merged.las"))
+    x, y, cls = np.asarray(merged.x), np.asarray(merged.y), np.asarray(merged.classification)
+    shared = (x >= 8) & (x <= 12) & (y <= 5)
+    assert np.all(cls[shared & (x < 10)] == 11) and np.all(cls[shared & (x > 10)] == 64)
 
 
 def test_tiled_audit_matches_the_whole_scene(small_scene, tmp_path):

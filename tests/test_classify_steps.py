@@ -489,10 +489,10 @@ def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     feat = {"centroid": np.array([xyz[labels == r].mean(axis=0) for r in range(5)]),
             "area_m2": np.array([60.0, 1.0, 0.75, 0.75, 0.75])}
     frame = (xyz[:, 0], xyz[:, 1], np.tile([1.0, 0.0], (len(xyz), 1)))
-    out, n = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
-                             ClassifierParams(walk_fragment_behind_curb=True))
+    out, n = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())
     assert list(out) == ["road", "curb", "sidewalk", "other", "other"] and n == 1
-    off, n_off = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())  # off
+    off, n_off = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
+                                 ClassifierParams(walk_fragment_behind_curb=False))
     assert list(off) == list(final) and n_off == 0
 
 

@@ -157,12 +157,12 @@ class ClassifierParams:
     stair_porch_max_area_m2)."""
     walk_fragment_max_height_m: float = 1.2
     """...and at most this high above the road (car roofs stand 1.4 m and more)."""
-    walk_fragment_behind_curb: bool = False
+    walk_fragment_behind_curb: bool = True
     """A rejected fragment touching a curb, at least min_curb_height_m above the road, is
     the sidewalk behind the curb (the part seen between parked cars is narrower than the
-    passage width, so the geometric step calls it a tread). Off by default: on the
-    benchmark it gave sidewalk FN 23696 -> 22861, but a tiled audit then lost a stair
-    that the whole scene kept (tests/test_audit.py; the mechanism is not traced yet)."""
+    passage width, so the geometric step calls it a tread). Benchmark: sidewalk FN
+    23696 -> 22861; the small street of tests/test_audit.py gains a stair whose
+    surroundings were other."""
     detect_stairs: bool = True
     """Find stairs in a height map of the ground (core/classify/stairs.py): flat levels one
     riser apart, treads between two risers. Catches the small, sparse steps a vehicle scan
