@@ -464,6 +464,37 @@ def test_stairs_from_height_map_side_walls_of_a_recess_are_no_riser():
     assert found.riser[riser].sum() >= 0.95 * before.riser[riser].sum()
 
 
+def test_stairs_from_height_map_a_fragment_on_a_face_is_no_riser_end():
+    """A one-cell level in front of a riser (a patch the scanner saw where it missed the
+    floor: a recess's corner, a pot) stood between the face points above it and the tread
+    below: their levels were the fragment and the upper tread, no riser contact. A riser
+    ends at levels of end_min_cells cells or more."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), width_m=1.6)
+    patches, hidden = [], np.zeros(len(xyz), bool)
+    for x_face, z_mid in ((2.0, 0.075), (2.3, 0.23), (2.6, 0.385)):
+        # a patch two cells in front of each face, hiding the floor of its cell
+        y0 = 0.7
+        Y, X = np.meshgrid(np.arange(y0 + 0.01, y0 + 0.09, 0.01), np.arange(x_face - 0.19, x_face - 0.11, 0.01))
+        patches.append(np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z_mid)]))
+        hidden |= ((xyz[:, 0] >= x_face - 0.2) & (xyz[:, 0] < x_face - 0.1) & (xyz[:, 1] >= y0)
+                   & (xyz[:, 1] < y0 + 0.1))
+    xyz, true = xyz[~hidden], true[~hidden]
+    patches = np.concatenate(patches)
+    xyz, true = np.concatenate([xyz, patches]), np.r_[true, np.full(len(patches), C.OTHER)]
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, end_min_cells=1)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    riser = true == C.RISER
+    # 557 -> 760 of 864 true riser points, as many as without the patches
+    assert found.riser[riser].sum() > before.riser[riser].sum() + 100, (found.riser[riser].sum(),
+                                                                           before.riser[riser].sum())
+    assert (found.riser & ~riser).sum() <= (before.riser & ~riser).sum() + 15
+
+
 def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     """Between parked cars the sidewalk behind a curb is seen in pieces narrower than the
     passage width: treads to the geometric step, rejected by topology. A piece touching a

@@ -142,7 +142,8 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
                   foot_radius_m=0.02, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
-                  fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True):
+                  fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True,
+                  end_min_cells=3):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -217,6 +218,14 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         is on a wall (the side wall of a recessed flight, which the riser's band reaches at
         its ends), not on a riser: above a riser's face there is only the tread behind its
         nosing, at the upper level.
+    end_min_cells : int
+        The levels below and above a point (the two ends of the riser it may be on) are
+        the nearest with at least this many cells. A level of one or two cells is a
+        fragment on a face (a cell in front of it whose floor the scanner did not see);
+        taken as an end, no riser contact joins it to a tread, and the face points above
+        or below it were lost. 1: every level. Benchmark: riser points 6271 -> 6417 true,
+        438 -> 439 false (coplanar entrance stairs and the far L-stairs of street 2 and
+        3); tread 218 -> 204 false.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -395,9 +404,11 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         on = st & (np.abs(z - zn) <= tol_pt)
         tread_pt |= on
         stair_pt[on] = stair_index[lv[on]]
-        below = ok & (zn < z - 0.5 * tol_pt) & (zn > best_lo)
+        # a riser ends at a level, not at a fragment of one or two cells on its face
+        end = ok & (cells_per_level[np.maximum(lv, 0)] >= end_min_cells)
+        below = end & (zn < z - 0.5 * tol_pt) & (zn > best_lo)
         best_lo[below], lo_level[below] = zn[below], lv[below]
-        above = ok & (zn > z + 0.5 * tol_pt) & (zn < best_hi)
+        above = end & (zn > z + 0.5 * tol_pt) & (zn < best_hi)
         best_hi[above], hi_level[above] = zn[above], lv[above]
     code = np.where((lo_level >= 0) & (hi_level >= 0), lo_level * n_levels + hi_level, -1)
     riser_pt = ~tread_pt & (code >= 0) & np.isin(code, pair_set)
