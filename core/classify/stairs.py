@@ -223,7 +223,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         the nearest with at least this many cells. A level of one or two cells is a
         fragment on a face (a cell in front of it whose floor the scanner did not see);
         taken as an end, no riser contact joins it to a tread, and the face points above
-        or below it were lost. 1: every level. Benchmark: riser points 6271 -> 6417 true,
+        or below it were lost. 1: every level. Benchmark: riser points 6271 -> 6390 true,
         438 -> 439 false (coplanar entrance stairs and the far L-stairs of street 2 and
         3); tread 218 -> 204 false.
     tread_min_depth_m : float
