@@ -436,7 +436,9 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
                           cell_m=params.stair_cell_m, level_tolerance_m=params.stair_level_tolerance_m,
                           riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
                           landing_max_m=params.stair_landing_max_m, porch_max_area_m2=params.stair_porch_max_area_m2,
-                          min_width_m=params.stair_min_width_m)
+                          min_width_m=params.stair_min_width_m,
+                          open_top_off_levels=params.stair_open_top_off_levels, wall_face=params.stair_wall_face,
+                          end_min_cells=params.stair_end_min_cells)
     cls = cls.copy()
     labels = labels.copy()
     _add_stairs(cls, labels, found)

@@ -187,6 +187,18 @@ class ClassifierParams:
     tread, METHOD.md section 2); larger ones are public ground (sidewalk)."""
     stair_min_width_m: float = 0.6
     """Narrowest stair found (m): a tread must be at least this long."""
+    stair_open_top_off_levels: bool = True
+    """A height-map point taken for the face of a top riser whose upper level was not seen
+    must not lie on a level nearby: the first scan line of a terrace behind the top riser
+    is floor. Benchmark: riser false points 681 -> 563."""
+    stair_wall_face: bool = True
+    """A height-map riser point with a point more than a riser above its upper level within
+    2 cm in plan is on a wall (the side wall of a recessed flight). Benchmark: riser F1
+    90.91 -> 91.56."""
+    stair_end_min_cells: int = 3
+    """The two levels a height-map riser point lies between are the nearest of at least
+    this many cells: a one- or two-cell level on a face is a fragment, not a riser's end.
+    1: every level. Benchmark: riser F1 91.56 -> 92.49, tread 93.11 -> 93.27."""
     sparse_stairs: bool = True
     """Also find the stairs the height map misses far from the vehicle (10-25 m: a few
     points per tread, one or two per 0.1 m of riser) by fitting a step profile to steep,
@@ -308,6 +320,7 @@ class ClassifierParams:
             "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
+            "stair_end_min_cells": (1 <= self.stair_end_min_cells <= 100, "1 <= stair_end_min_cells <= 100"),
             "walk_level_tread_share": (0 < self.walk_level_tread_share <= 1, "0 < walk_level_tread_share <= 1"),
             "stair_riser_top_column_m": (0.001 <= self.stair_riser_top_column_m <= 0.2, "0.001 <= stair_riser_top_column_m <= 0.2"),
             "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),
