@@ -100,7 +100,7 @@ def _point_keys(las):
     return np.column_stack([keys, occurrence])
 
 
-def _keep_deepest(xy, tile_of, run_start, run_length, boxes):
+def _keep_deepest(xy, tile_of, order, run_start, run_length, boxes):
     """Which copy of each point to keep: the one deepest inside its tile.
 
     Two tiles that share a point are told apart along the axis on which their centres lie
@@ -109,24 +109,26 @@ def _keep_deepest(xy, tile_of, run_start, run_length, boxes):
     distance to the tile's centre, used before, counts the other axis too: where a
     diagonal street makes one strip wider than its neighbour, a point 1.2 m inside one
     strip and 2.8 m inside the other went to the first (tests/test_audit.py lost a stair
-    so). A copy is kept when it wins against every other copy (ties: the earlier tile).
+    so). Of three or four copies (a grid's corners) the one with most wins is kept (ties:
+    the earlier tile).
 
     Parameters
     ----------
-    xy : ndarray (M, 2), the points in key order
+    xy : ndarray (M, 2), every copy of every point
     tile_of : ndarray (M,) int, their tiles
-    run_start, run_length : ndarray (R,) int, the runs of equal keys (one per point)
+    order : ndarray (M,) int, the copies in key order
+    run_start, run_length : ndarray (R,) int, the runs of equal keys in *order* (one per point)
     boxes : ndarray (T, 4), each tile's xmin, ymin, xmax, ymax
 
     Returns
     -------
-    keep : ndarray (M,) bool, one True per run
+    keep : ndarray (M,) bool, over *order*: one True per run
 
     Notes
     -----
-    O(M L^2) for runs of at most L copies (2 in strips, 4 at a grid's corners).
+    O(M + D L^2) for D shared points of at most L copies (2 in strips, 4 at a grid's corners).
     """
-    keep = np.zeros(len(xy), dtype=bool)
+    keep = np.zeros(len(order), dtype=bool)
     keep[run_start[run_length == 1]] = True
     centre = 0.5 * (boxes[:, :2] + boxes[:, 2:])
     longest = int(run_length.max(initial=1))
@@ -134,19 +136,19 @@ def _keep_deepest(xy, tile_of, run_start, run_length, boxes):
         starts = run_start[run_length == length]
         if not len(starts):
             continue
+        copies = order[starts[:, None] + np.arange(length)]  # (D, length)
+        tiles = tile_of[copies]
         wins = np.zeros((len(starts), length), dtype=np.int64)
         for a in range(length):
             for b in range(length):
                 if a == b:
                     continue
-                ia, ib = starts + a, starts + b
-                ta, tb = tile_of[ia], tile_of[ib]
+                ta, tb = tiles[:, a], tiles[:, b]
                 axis = (np.abs(centre[ta, 1] - centre[tb, 1]) > np.abs(centre[ta, 0] - centre[tb, 0])).astype(int)
-                rows = np.arange(len(starts))
-                pa = xy[ia, axis]
+                pa = xy[copies[:, a], axis]
                 depth_a = np.minimum(pa - boxes[ta, axis], boxes[ta, axis + 2] - pa)
                 depth_b = np.minimum(pa - boxes[tb, axis], boxes[tb, axis + 2] - pa)
-                wins[rows, a] += (depth_a > depth_b) | ((depth_a == depth_b) & (ta < tb))
+                wins[:, a] += (depth_a > depth_b) | ((depth_a == depth_b) & (ta < tb))
         keep[starts + np.argmax(wins, axis=1)] = True
     return keep
 
@@ -201,7 +203,7 @@ def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
     first_of_run[1:] = np.any(sorted_keys[1:] != sorted_keys[:-1], axis=1)
     run_start = np.flatnonzero(first_of_run)
     run_length = np.diff(np.r_[run_start, len(order)])
-    chosen = _keep_deepest(xy[order], tile_of[order], run_start, run_length, boxes)
+    chosen = _keep_deepest(xy, tile_of, order, run_start, run_length, boxes)
     kept = np.sort(order[chosen])  # back to tile order, then point order
     header = copy.deepcopy(first.header)  # CRS, scales, offsets, extra dimensions
     header.point_count = 0

@@ -176,6 +176,14 @@ def _face(on_tread, on_riser, u, u0, d, k_riser, edge_m):
     return on_riser & ~(on_tread & (np.abs(u - u0 - k_riser * d) > edge_m))
 
 
+def _labels(on_tread, on_riser, u, u0, d, k_riser, step, k_lo, k_hi, edge_m):
+    """Riser and tread points of an accepted profile: faces of the risers k_lo..k_hi
+    (:func:`_face`), and the tread levels between them that are not face."""
+    riser = _face(on_tread, on_riser, u, u0, d, k_riser, edge_m) & (k_riser >= k_lo) & (k_riser <= k_hi)
+    tread = on_tread & (step > k_lo) & (step <= k_hi) & ~riser
+    return riser, tread
+
+
 def _fit_profile(u, z, d, u0, slope, riser_min_m, riser_max_m, riser_tolerance_m, tread_tolerance_m):
     """The riser height that puts most points on the step profile of going *d* and phase *u0*.
 
@@ -412,8 +420,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         # 4. labels: risers between the lowest and highest riser found, treads between
         k_lo, k_hi = ks.min(), ks.max()
         # a point near a riser's plane between its levels is on the face, also at its edges
-        r_sel = _face(on_tread, on_riser, u, u0, d, k_riser, face_edge_m) & (k_riser >= k_lo) & (k_riser <= k_hi)
-        t_sel = on_tread & (step > k_lo) & (step <= k_hi) & ~r_sel
+        r_sel, t_sel = _labels(on_tread, on_riser, u, u0, d, k_riser, step, k_lo, k_hi, face_edge_m)
         sid = len(per_stair)
         riser_pt[members[r_sel]] = True
         tread_pt[members[t_sel]] = True
@@ -446,9 +453,7 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
                                  & (u_all <= u0 + k_hi * d + riser_tolerance_m) & (stair_pt < 0))
             e_step, e_k, e_near = _profile_frame(u_all[box], d, u0, riser_tolerance_m)
             e_tread, e_riser = _on_levels(z[box], h, z0, e_step, e_k, e_near, tread_tolerance_m)
-            e_r = (_face(e_tread, e_riser, u_all[box], u0, d, e_k, face_edge_m) & (e_k >= k_lo)
-                   & (e_k <= k_hi))
-            e_t = e_tread & (e_step > k_lo) & (e_step <= k_hi) & ~e_r
+            e_r, e_t = _labels(e_tread, e_riser, u_all[box], u0, d, e_k, e_step, k_lo, k_hi, face_edge_m)
             riser_pt[box[e_r]] = True
             tread_pt[box[e_t]] = True
             stair_pt[box[e_r | e_t]] = sid

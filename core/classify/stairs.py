@@ -393,6 +393,8 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     hi_level = np.full(len(idx), -1)
     tol_pt = point_tolerance_m
     on_a_level = np.zeros(len(idx), bool)
+    # a riser ends at a level, not at a fragment of one or two cells on its face
+    end_level = cells_per_level >= end_min_cells
     for di, dj in _NEIGHBOURS:
         i2 = np.clip(ij[:, 0] + di, 0, shape[0] - 1)
         j2 = np.clip(ij[:, 1] + dj, 0, shape[1] - 1)
@@ -404,8 +406,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         on = st & (np.abs(z - zn) <= tol_pt)
         tread_pt |= on
         stair_pt[on] = stair_index[lv[on]]
-        # a riser ends at a level, not at a fragment of one or two cells on its face
-        end = ok & (cells_per_level[np.maximum(lv, 0)] >= end_min_cells)
+        end = ok & end_level[np.maximum(lv, 0)]
         below = end & (zn < z - 0.5 * tol_pt) & (zn > best_lo)
         best_lo[below], lo_level[below] = zn[below], lv[below]
         above = end & (zn > z + 0.5 * tol_pt) & (zn < best_hi)
