@@ -495,6 +495,51 @@ def test_stairs_from_height_map_a_fragment_on_a_face_is_no_riser_end():
     assert (found.riser & ~riser).sum() <= (before.riser & ~riser).sum() + 15
 
 
+def test_stairs_from_height_map_a_flight_from_a_landing_whose_flight_is_hidden():
+    """An L-shaped stair's lower flight behind its parapet: its treads seen in strips
+    narrower than a stair, its risers not at all. The landing (1.4 m deep) and the upper
+    flight were found but dropped, as no riser joined them to the sidewalk. A flight that
+    climbs from a landing is kept (landing_ground_min_depth_m); a deep level alone is not."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+
+    def floor(x0, x1, y0, y1, z, code, step=0.04):
+        x, y = np.meshgrid(np.arange(x0, x1, step), np.arange(y0, y1, step))
+        x, y = x.ravel() + rng.uniform(-0.01, 0.01, x.size), y.ravel() + rng.uniform(-0.01, 0.01, x.size)
+        return np.column_stack([x, y, np.full(x.size, z)]), np.full(x.size, code)
+
+    def face(x, z0, z1, y0=0.0, y1=1.4):
+        Z, Y = np.meshgrid(np.arange(z0, z1, 0.03), np.arange(y0, y1, 0.03))
+        return np.column_stack([np.full(Z.size, x), Y.ravel(), Z.ravel()]), np.full(Z.size, C.RISER)
+
+    parts = [floor(-2.0, 2.0, -1.5, 3.0, 0.0, C.SIDEWALK),
+             # the lower flight: 0.2 m of each tread's 1.4 m seen over the parapet, no riser
+             floor(2.0, 2.3, 1.2, 1.4, 0.16, C.TREAD), floor(2.3, 2.6, 1.2, 1.4, 0.32, C.TREAD),
+             floor(2.6, 4.0, 0.0, 1.4, 0.48, C.TREAD),                 # the landing
+             face(4.0, 0.48, 0.64), floor(4.0, 4.3, 0.0, 1.4, 0.64, C.TREAD),
+             face(4.3, 0.64, 0.80), floor(4.3, 4.6, 0.0, 1.4, 0.80, C.TREAD),
+             face(4.6, 0.80, 0.96), floor(4.6, 5.2, 0.0, 1.4, 0.96, C.TREAD)]  # a porch at a door
+    xyz = np.concatenate([q for q, _ in parts])
+    xyz[:, 2] += rng.normal(0, 0.003, len(xyz))
+    true = np.concatenate([c for _, c in parts])
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, landing_ground_min_depth_m=0)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    assert before.n_stairs == 0
+    # the upper flight's 3 risers and the contacts down to the strips of the lower one
+    assert found.n_stairs == 1 and found.risers_per_stair[0] >= 3, found.risers_per_stair
+    landing = (true == C.TREAD) & (xyz[:, 0] > 2.7) & (xyz[:, 0] < 3.9)
+    assert found.tread[landing].mean() > 0.95
+    riser = true == C.RISER
+    assert found.riser[riser].mean() > 0.8, found.riser[riser].mean()
+    assert not (found.tread | found.riser)[true == C.SIDEWALK].any()
+    # the landing alone, with no flight above it, is no stair
+    low = xyz[:, 0] < 4.0 - 0.05
+    alone = detect_stairs(xyz[low], np.ones(int(low.sum()), bool), ground=true[low] == C.SIDEWALK)
+    assert alone.n_stairs == 0
+
+
 def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     """Between parked cars the sidewalk behind a curb is seen in pieces narrower than the
     passage width: treads to the geometric step, rejected by topology. A piece touching a

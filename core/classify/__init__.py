@@ -438,7 +438,8 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
                           landing_max_m=params.stair_landing_max_m, porch_max_area_m2=params.stair_porch_max_area_m2,
                           min_width_m=params.stair_min_width_m,
                           open_top_off_levels=params.stair_open_top_off_levels, wall_face=params.stair_wall_face,
-                          end_min_cells=params.stair_end_min_cells)
+                          end_min_cells=params.stair_end_min_cells,
+                          landing_ground_min_depth_m=params.stair_landing_ground_min_depth_m)
     cls = cls.copy()
     labels = labels.copy()
     _add_stairs(cls, labels, found)

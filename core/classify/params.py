@@ -199,6 +199,12 @@ class ClassifierParams:
     """The two levels a height-map riser point lies between are the nearest of at least
     this many cells: a one- or two-cell level on a face is a fragment, not a riser's end.
     1: every level. Benchmark: riser F1 91.56 -> 92.49, tread 93.11 -> 93.27."""
+    stair_landing_ground_min_depth_m: float = 1.0
+    """A height-map flight that climbs from a landing (a tread level at least this deep, of
+    1 m^2 or more, with another tread in the flight) is kept though no riser joins it to
+    walkable ground: the flight below the landing can be hidden (an L-shaped stair's lower
+    flight behind its parapet). 1 m: the shallowest landing the standards ask for is 1.2 m
+    and a partly seen one measures a cell or two less; a tread is at most 0.5 m deep. 0: off."""
     sparse_stairs: bool = True
     """Also find the stairs the height map misses far from the vehicle (10-25 m: a few
     points per tread, one or two per 0.1 m of riser) by fitting a step profile to steep,
@@ -321,6 +327,8 @@ class ClassifierParams:
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
             "stair_end_min_cells": (1 <= self.stair_end_min_cells <= 100, "1 <= stair_end_min_cells <= 100"),
+            "stair_landing_ground_min_depth_m": (0 <= self.stair_landing_ground_min_depth_m <= self.stair_landing_max_m,
+                                                 "0 <= stair_landing_ground_min_depth_m <= stair_landing_max_m"),
             "walk_level_tread_share": (0 < self.walk_level_tread_share <= 1, "0 < walk_level_tread_share <= 1"),
             "stair_riser_top_column_m": (0.001 <= self.stair_riser_top_column_m <= 0.2, "0.001 <= stair_riser_top_column_m <= 0.2"),
             "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),

@@ -17,7 +17,8 @@ looks at the ground as a 2.5-D surface instead:
 4. a *tread* is a flat level, deeper than a contour strip and no deeper than a landing,
    with a riser below and a riser above; a *porch* is the small level a flight leads to
    with nothing above it (labelled tread, METHOD.md section 2); a stair is two or more
-   risers (at least one tread between) that climbs from or to walkable ground;
+   risers (at least one tread between) that climbs from or to walkable ground, or from a
+   landing whose own flight the scanner did not see;
 5. points on a stair level are tread; points between the two levels of a riser contact,
    within two cells of them, are riser (not a point on its own cell's level, nor one that
    climbs across the contact's main axis: a side face), and so are the foot row of a face
@@ -143,7 +144,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
                   foot_radius_m=0.02, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
                   fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True,
-                  end_min_cells=3):
+                  end_min_cells=3, landing_ground_min_depth_m=1.0):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -226,6 +227,12 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         or below it were lost. 1: every level. Benchmark: riser points 6271 -> 6390 true,
         438 -> 439 false (coplanar entrance stairs and the far L-stairs of street 2 and
         3); tread 218 -> 204 false.
+    landing_ground_min_depth_m : float or None
+        A stair with a tread level at least this deep (m; a landing) of 1 m^2 or more and
+        another tread is kept without a riser to a ground level: the flight below a landing
+        can be hidden (street 4's L-shaped stair: its lower flight's risers behind the
+        parapet, its landing and upper flight seen). A deep level alone is not enough: the
+        landing and a tread. 0 or None: every stair needs its riser to the ground.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -362,6 +369,13 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         b = stair_level[upper] & ground_level[lower]
         grounded[comp[lower[a]]] = True
         grounded[comp[upper[b]]] = True
+        if landing_ground_min_depth_m:
+            # a flight may climb from a landing whose own flight is hidden (behind a parapet);
+            # the landing and one tread more: a car or a ledge has no level a landing deep
+            landing = tread_level & (depth >= landing_ground_min_depth_m) & (area >= 1.0)
+            n_landing = np.bincount(comp[landing], minlength=n_levels)
+            n_tread = np.bincount(comp[tread_level], minlength=n_levels)
+            grounded |= (n_landing > 0) & (n_tread >= 2)
         stair_level &= grounded[comp]
     if not stair_level.any():
         return empty
