@@ -105,6 +105,30 @@ def test_low_curbs_and_density_falls_with_range():
     assert near > 3 * far, "density must fall with range from the trajectory"
 
 
+@pytest.mark.parametrize("seed,length_m", [(1, 100.0), (2, 80.0)])
+def test_no_car_parks_across_a_driveway(seed, length_m):
+    """Parking across a driveway is forbidden: the benchmark's lowered stretches must be
+    in the scan. (Before, three of the four driveways of its lowcurb scenes had a car in
+    front and no point of them was seen.)"""
+    import shapely
+
+    scene = generate_scene("lowcurb", seed=seed, length_m=length_m, scanner=ScannerConfig(angular_step_deg=2.0))
+    curbs = [(shapely.LineString(np.asarray(c["line"])[:, :2]), c) for c in scene.objects["curbs"]]
+    driveways = 0
+    for car in (o for o in scene.objects["obstacles"] if o["what"] == "car"):
+        centre = shapely.Point(car["xy"])
+        line, curb = min(curbs, key=lambda lc: lc[0].distance(centre))
+        along = line.project(centre)
+        for lw in curb["lowered"]:
+            if lw["purpose"] != "flush":
+                continue
+            driveways += 1
+            # a car is at most 4.8 m long; it keeps 0.5 m off the driveway's ends
+            assert along + 2.4 <= lw["start_m"] - 0.5 + 0.05 or along - 2.4 >= lw["end_m"] + 0.5 - 0.05, (
+                car, lw)
+    assert driveways, "no driveway in this scene: choose another seed"
+
+
 def test_plaza_stair_is_far_from_the_trajectory():
     scene = generate_scene("plaza", seed=1, length_m=60, scanner=ScannerConfig(angular_step_deg=1.0))
     stair = scene.objects["stairs"][0]

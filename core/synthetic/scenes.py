@@ -426,11 +426,16 @@ class _Street:
         self.mesh.add_open3d(bush, C.OTHER, oid, center_xyz)
         self.objects["obstacles"].append({"id": oid, "what": "bush", "xy": list(center_xyz[:2])})
 
-    def add_car(self, x, y):
+    def add_car(self, x, y, parked=True):
+        """A parked car centred at (x, y). *parked* False draws the same random numbers and
+        takes the same id but adds nothing: a car that would stand across a driveway is
+        left out and the rest of the scene stays as it was."""
         import open3d as o3d
 
         oid = self.new_id()
         length, width = float(self.rng.uniform(4.0, 4.8)), float(self.rng.uniform(1.7, 1.9))
+        if not parked:
+            return
         z = float(self.z_road(x, y))
         f = Frame((x, y), (1, 0))
         self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), _OTHER_BOX, oid)
@@ -694,6 +699,11 @@ def build_layout(kind="street", rng=None, length_m=100.0):
         x = float(rng.uniform(2.0, 6.0))
         while x < st.L - 5.0:
             if abs(x - xc) > cw / 2 + 3.0:
-                st.add_car(x + 2.3, s * (st.Wr / 2 - 1.1))
+                # nobody may park across a driveway (e.g. Spain's Reglamento General de
+                # Circulacion art. 94, France's Code de la route R417-10): a car spans
+                # about x - 0.1 .. x + 4.7; it keeps 0.5 m off the driveway's flares
+                st.add_car(x + 2.3, s * (st.Wr / 2 - 1.1),
+                           parked=not any(lw["purpose"] == "flush" and x - 0.1 < lw["x1"] + 0.5
+                                          and x + 4.7 > lw["x0"] - 0.5 for lw in st.side[s]["lowered"]))
             x += float(rng.uniform(5.5, 9.0))
     return Layout(mesh=st.mesh, objects=st.objects, path_xyz=st.path(), length_m=st.L, kind=kind)
