@@ -540,6 +540,47 @@ def test_stairs_from_height_map_a_flight_from_a_landing_whose_flight_is_hidden()
     assert alone.n_stairs == 0
 
 
+def test_stairs_continue_up_a_flight_whose_top_treads_are_unseen():
+    """A far flight seen from below: the faces of its top three risers, none of their
+    treads. The height map stops at the last tread it saw; the step profile fitted over
+    the height-map stair and the points around it carries its risers on (stair_continuation)."""
+    from urban_ground.core.classify import _stairs_from_levels
+
+    rng = np.random.default_rng(5)
+    pts, codes = [], []
+
+    def floor(x0, x1, y0, y1, z, code, step=0.04):
+        x, y = np.meshgrid(np.arange(x0, x1, step), np.arange(y0, y1, step))
+        x, y = x.ravel() + rng.uniform(-0.01, 0.01, x.size), y.ravel() + rng.uniform(-0.01, 0.01, x.size)
+        pts.append(np.column_stack([x, y, np.full(x.size, z)])), codes.append(np.full(x.size, code))
+
+    floor(-2.0, 2.0, -1.5, 3.0, 0.0, C.SIDEWALK)
+    z, x = 0.0, 2.0
+    for k in range(6):
+        Z, Y = np.meshgrid(np.arange(z + 0.01, z + 0.15, 0.03), np.arange(0.0, 1.6, 0.03))
+        pts.append(np.column_stack([np.full(Z.size, x), Y.ravel(), Z.ravel()])), codes.append(np.full(Z.size, C.RISER))
+        z += 0.15
+        if k < 3:  # the treads of the top three steps are not seen
+            floor(x, x + 0.3, 0.0, 1.6, z, C.TREAD)
+        x += 0.3
+    floor(x, x + 1.0, 0.0, 1.6, z, C.TREAD)  # the porch
+    xyz = np.concatenate(pts)
+    xyz[:, 2] += rng.normal(0, 0.003, len(xyz))
+    true = np.concatenate(codes)
+    cls = np.where(true == C.SIDEWALK, C.SIDEWALK, C.OTHER).astype(np.uint8)
+    labels = np.zeros(len(xyz), np.int64)
+    top_faces = (true == C.RISER) & (xyz[:, 2] > 0.47)
+    out = {}
+    for on in (False, True):
+        c, lab, msg = _stairs_from_levels(xyz, cls, labels, ClassifierParams(stair_continuation=on))
+        out[on] = c
+        assert ("beyond their treads" in msg) == on
+    assert (out[False][top_faces] == C.RISER).mean() < 0.5
+    assert (out[True][top_faces] == C.RISER).mean() > 0.95
+    assert np.array_equal(out[True][~top_faces] == C.RISER, out[False][~top_faces] == C.RISER)
+    assert ((out[True] == C.TREAD) == (out[False] == C.TREAD)).all()
+
+
 def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     """Between parked cars the sidewalk behind a curb is seen in pieces narrower than the
     passage width: treads to the geometric step, rejected by topology. A piece touching a

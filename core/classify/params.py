@@ -199,6 +199,12 @@ class ClassifierParams:
     """The two levels a height-map riser point lies between are the nearest of at least
     this many cells: a one- or two-cell level on a face is a fragment, not a riser's end.
     1: every level. Benchmark: riser F1 91.56 -> 92.49, tread 93.11 -> 93.27."""
+    stair_continuation: bool = True
+    """The risers of a flight beyond the treads the height map saw (the faces of a far
+    L-shaped stair's top steps, the bottom steps of an entrance stair coplanar with the
+    facade): a step profile fitted over the height-map stair and the points around it
+    labels them. Benchmark: riser F1 92.66 -> 93.39 (false 439 -> 489, missed 577 -> 438),
+    tread F1 93.34 both; the cost is one more sparse-stair pass (well under a second)."""
     stair_landing_ground_min_depth_m: float = 1.0
     """A height-map flight that climbs from a landing (a tread level at least this deep, of
     1 m^2 or more, with another tread in the flight) is kept though no riser joins it to
