@@ -476,12 +476,12 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
             msg += f" ({'; '.join(fits)}), {n_tread} tread and {n_riser} riser points"
         if params.stair_continuation and found.n_stairs:
             n_new = _continue_stairs(xyz, cls, labels, found, params, avoid, wall)
-            msg += f"; {n_new} riser points of height-map stairs' flights beyond their treads, on a step profile"
+            msg += f"; {n_new} riser points of the stairs' flights beyond their treads, on a step profile"
     return cls, labels, msg
 
 
 def _continue_stairs(xyz, cls, labels, found, params, avoid, wall, reach_m=1.0):
-    """In place: the risers of a height-map stair's flight beyond the treads it saw.
+    """In place: the risers of a stair's flight beyond the treads found of it.
 
     Where the scanner sees a step's face but hardly its tread (the top steps of an
     L-shaped stair's upper flight in its recess, 10-20 m from the vehicle; the bottom
@@ -490,8 +490,8 @@ def _continue_stairs(xyz, cls, labels, found, params, avoid, wall, reach_m=1.0):
     take no point of a stair found already, so the steep cells left were too few. Here the
     step profile (core/classify/sparse_stairs.py) is fitted to the other points together
     with the height-map stairs' own; a riser point of a fitted profile within *reach_m*
-    (m, in plan) of a height-map stair joins that stair (class and region) when it is
-    "other". Sidewalk points stay sidewalk (on the benchmark they were twice as often the
+    (m, in plan) of a stair found already (height map or sparse) joins that stair (class
+    and region) when it is "other". Sidewalk points stay sidewalk (on the benchmark they were twice as often the
     floor in front of a face as its foot) and treads are left as they are (the profile's
     levels took more wall feet and door sills than treads). Returns the number of points
     added.
@@ -508,7 +508,7 @@ def _continue_stairs(xyz, cls, labels, found, params, avoid, wall, reach_m=1.0):
                                min_on_profile=params.sparse_stair_min_fit, porch_max_depth_m=params.stair_landing_max_m,
                                avoid=avoid, face_edge_m=params.sparse_stair_face_edge_m)
     new = np.flatnonzero(fit.riser & np.isin(cls, (C.OTHER, C.UNCLASSIFIED)))
-    stair_pts = np.flatnonzero(found.stair >= 0)
+    stair_pts = np.flatnonzero(np.isin(cls, (C.TREAD, C.RISER)))  # height-map and sparse stairs
     if len(new) == 0 or len(stair_pts) == 0:
         return 0
     dist, nearest = cKDTree(xyz[stair_pts, :2]).query(xyz[new, :2], distance_upper_bound=reach_m)

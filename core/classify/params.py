@@ -202,9 +202,10 @@ class ClassifierParams:
     stair_continuation: bool = True
     """The risers of a flight beyond the treads the height map saw (the faces of a far
     L-shaped stair's top steps, the bottom steps of an entrance stair coplanar with the
-    facade): a step profile fitted over the height-map stair and the points around it
-    labels them. Benchmark: riser F1 92.66 -> 93.39 (false 439 -> 489, missed 577 -> 438),
-    tread F1 93.34 both; the cost is one more sparse-stair pass (well under a second)."""
+    facade): a step profile fitted over the height-map stairs and the points around them
+    labels the risers within 1 m of a stair found. Benchmark: riser F1 92.66 -> 93.62
+    (false 439 -> 493, missed 577 -> 405), tread F1 93.34 both; one more sparse-stair pass
+    (well under a second on 1.5 M points)."""
     stair_landing_ground_min_depth_m: float = 1.0
     """A height-map flight that climbs from a landing (a tread level at least this deep, of
     1 m^2 or more, with another tread in the flight) is kept though no riser joins it to
