@@ -438,6 +438,24 @@ def test_stairs_from_height_map_terrace_behind_the_top_riser_is_no_riser():
     assert found.riser[riser].sum() >= before.riser[riser].sum() - 2
 
 
+def test_stairs_from_height_map_side_faces_lined_up_along_the_climb_are_no_riser():
+    """The side faces of a flight that still pass the climb test (above the first step,
+    where the level beside is a tread) line up along the climb in plan; a riser's points
+    line up across it (side_wall_min_linearity). The risers are all kept."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(5)
+    xyz, true = _stair_cloud(rng, risers=(0.15, 0.16, 0.15), sides=True)
+    args = (xyz, np.ones(len(xyz), bool))
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, side_wall_min_linearity=None)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    side, riser = true == C.OTHER, true == C.RISER
+    assert before.riser[side].sum() > 20, before.riser[side].sum()
+    assert found.riser[side].sum() < 0.5 * before.riser[side].sum(), (found.riser[side].sum(),
+                                                                        before.riser[side].sum())
+    assert found.riser[riser].sum() >= 0.99 * before.riser[riser].sum()
+
+
 def test_stairs_from_height_map_side_walls_of_a_recess_are_no_riser():
     """A flight between two walls: at the ends of each riser the walls stand between the
     riser's two levels too, but their face goes on above the upper level (wall_face)."""
@@ -453,8 +471,9 @@ def test_stairs_from_height_map_side_walls_of_a_recess_are_no_riser():
     walls = np.concatenate(walls)
     xyz, true = np.concatenate([xyz, walls]), np.r_[true, np.full(len(walls), C.OTHER)]
     args = (xyz, np.ones(len(xyz), bool))
-    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_face=False)
-    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    # the wall-face test alone (the side-wall line test takes many of these points too)
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_face=False, side_wall_min_linearity=None)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK, side_wall_min_linearity=None)
     assert found.n_stairs == 1
     wall = true == C.OTHER
     assert before.riser[wall].sum() > 20, before.riser[wall].sum()

@@ -439,6 +439,7 @@ def _stairs_from_levels(xyz, cls, labels, params, wall=None):
                           min_width_m=params.stair_min_width_m,
                           open_top_off_levels=params.stair_open_top_off_levels, wall_face=params.stair_wall_face,
                           end_min_cells=params.stair_end_min_cells,
+                          side_wall_min_linearity=params.stair_side_wall_min_linearity or None,
                           landing_ground_min_depth_m=params.stair_landing_ground_min_depth_m)
     cls = cls.copy()
     labels = labels.copy()

@@ -195,6 +195,12 @@ class ClassifierParams:
     """A height-map riser point with a point more than a riser above its upper level within
     2 cm in plan is on a wall (the side wall of a recessed flight). Benchmark: riser F1
     90.91 -> 91.56."""
+    stair_side_wall_min_linearity: float = 0.8
+    """Height-map riser points whose riser neighbours (within 0.1 m in plan) line up along
+    the climb of their step, with at least this linearity of their plan spread (0-1), are
+    on the side wall of a recessed flight, not on a riser (a riser's face runs across the
+    climb). 0: off. Benchmark: riser F1 93.62 -> 93.77 (false 493 -> 458, missed 405 ->
+    415), tread 93.34 -> 93.33; 0.6 / 0.9: 93.78 / 93.68."""
     stair_end_min_cells: int = 3
     """The two levels a height-map riser point lies between are the nearest of at least
     this many cells: a one- or two-cell level on a face is a fragment, not a riser's end.
@@ -333,6 +339,8 @@ class ClassifierParams:
             "stair_landing_max_m": (0.1 <= self.stair_landing_max_m <= 20, "0.1 <= stair_landing_max_m <= 20"),
             "stair_porch_max_area_m2": (0 <= self.stair_porch_max_area_m2 <= 1000, "0 <= stair_porch_max_area_m2 <= 1000"),
             "stair_min_width_m": (0.1 <= self.stair_min_width_m <= 20, "0.1 <= stair_min_width_m <= 20"),
+            "stair_side_wall_min_linearity": (0 <= self.stair_side_wall_min_linearity <= 1,
+                                              "0 <= stair_side_wall_min_linearity <= 1"),
             "stair_end_min_cells": (1 <= self.stair_end_min_cells <= 100, "1 <= stair_end_min_cells <= 100"),
             "stair_landing_ground_min_depth_m": (0 <= self.stair_landing_ground_min_depth_m <= self.stair_landing_max_m,
                                                  "0 <= stair_landing_ground_min_depth_m <= stair_landing_max_m"),

@@ -133,6 +133,10 @@ def _join_fragments(level, n_levels, grid, reach, max_cells, max_dz):
     return np.where(ok, comp[np.maximum(level, 0)], -1), n_new
 
 
+#: neighbourhood of the side-wall test (riser points in plan): a few scan lines' worth
+_SIDE_NEIGHBOURS, _SIDE_RADIUS_M = 12, 0.1
+
+
 def _pair_axes(keys, axes, code):
     """The main axis (2,) of the riser contact of each *code* (level pair key)."""
     pos = np.clip(np.searchsorted(keys, code), 0, len(keys) - 1)
@@ -144,7 +148,7 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
                   foot_radius_m=0.02, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
                   fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True,
-                  end_min_cells=3, landing_ground_min_depth_m=1.0):
+                  end_min_cells=3, landing_ground_min_depth_m=1.0, side_wall_min_linearity=0.8):
     """Find treads and risers of stairs among the *candidate* points.
 
     Parameters
@@ -233,6 +237,15 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         can be hidden (street 4's L-shaped stair: its lower flight's risers behind the
         parapet, its landing and upper flight seen). A deep level alone is not enough: the
         landing and a tread. 0 or None: every stair needs its riser to the ground.
+    side_wall_min_linearity : float or None
+        Riser points whose riser neighbours (the 12 nearest within 0.1 m in plan, at least
+        3) lie along a line (linearity (l1 - l2) / l1 of their plan covariance at least
+        this) running within arccos(side_max_cos) of the climb of their riser contact are
+        on a side face, not a riser: a riser's face runs across the climb, the side wall of
+        a recessed flight along it (its points between the levels of a step reach the
+        riser band at every step). 0.8: benchmark riser points (classifier output) false
+        493 -> 458, true 6584 -> 6574 (street 2's recessed flight 102 -> 80 false).
+        None: no test.
     tread_min_depth_m : float
         Shallowest tread (m): above a one-cell contour strip of sloping ground, below any
         real going.
@@ -476,6 +489,22 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         dist, nbrs = plan_tree.query(p[r, :2], k=16, distance_upper_bound=foot_radius_m)
         z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
         riser_pt[r[z_nb.max(axis=1) > best_hi[r] + riser_min_m + 2 * tol_pt]] = False
+    if side_wall_min_linearity is not None and side_max_cos is not None and riser_pt.any():
+        # a riser's face runs across its climb; the points of a side wall between the
+        # levels of a step line up along it
+        r = np.flatnonzero(riser_pt & (code >= 0))
+        if len(r) >= 3:
+            xy = p[r, :2]
+            dist, nbrs = cKDTree(xy).query(xy, k=_SIDE_NEIGHBOURS, distance_upper_bound=_SIDE_RADIUS_M)
+            ok = np.isfinite(dist)
+            nb = np.where(ok, nbrs, 0)
+            w = ok.astype(float)
+            cnt = w.sum(axis=1)
+            d = (xy[nb] - (w[:, :, None] * xy[nb]).sum(axis=1)[:, None, :] / cnt[:, None, None]) * w[:, :, None]
+            evals, evecs = np.linalg.eigh(np.einsum("nki,nkj->nij", d, d))
+            linearity = (evals[:, 1] - evals[:, 0]) / np.maximum(evals[:, 1], 1e-12)
+            along = np.abs(np.einsum("ij,ij->i", evecs[:, :, 1], _pair_axes(pair_keys, pair_off, code[r])))
+            riser_pt[r[(cnt >= 3) & (linearity >= side_wall_min_linearity) & (along >= side_max_cos)]] = False
     # the foot of a face: a point at tread height with face points straight above it
     # (within foot_radius_m in plan) is the riser's lowest row, not tread
     cand = np.flatnonzero(tread_pt)
