@@ -1192,3 +1192,34 @@ def test_treads_on_a_sidewalk_level_join_it_real_treads_stay():
     assert flat[strip].mean() > 0.95, flat[strip].mean()
     assert not flat[true == C.TREAD].any()
     assert not flat[true == C.RISER].any()
+
+
+def test_unclaimed_stair_points_are_fragments_and_flat_remnants_of_riser_regions():
+    """Tread or riser points in no region, and a segmentation riser region's remnant that
+    lies flat (the floor the region growing joined at the face's corner), are on no stair;
+    a stair's own region and a segmentation riser that is still a face keep theirs."""
+    from urban_ground.core.classify import _unclaimed_stair_points
+
+    rng = np.random.default_rng(5)
+    n = 60
+    # region 0: a vertical face (x = 0, 0.15 m high) still riser; region 1: floor points
+    # (z ~ 0) left of a riser region; region 2 (>= n_regions: a stair found) a flat riser
+    # run, which the rule must leave alone; 20 fragment points (label -1) riser and tread
+    face = np.column_stack([rng.normal(0, 0.003, n), rng.uniform(0, 1.2, n), rng.uniform(0.0, 0.15, n)])
+    floor = np.column_stack([rng.uniform(0.02, 0.07, n), rng.uniform(0, 1.2, n), rng.normal(0, 0.003, n)])
+    stair = np.column_stack([rng.uniform(1, 2, n), rng.uniform(0, 1.2, n), rng.normal(0.3, 0.003, n)])
+    frag = np.column_stack([rng.uniform(3, 4, 20), rng.uniform(0, 1, 20), rng.uniform(0, 0.5, 20)])
+    xyz = np.vstack([face, floor, stair, frag])
+    labels = np.repeat([0, 1, 2, -1], [n, n, n, 20]).astype(np.int32)
+    cls = np.full(len(xyz), C.RISER, np.uint8)
+    cls[-10:] = C.TREAD
+    out = _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)
+    assert not out[labels == 0].any() and not out[labels == 2].any()
+    assert out[labels == 1].all() and out[labels == -1].all()
+    # a region of other points (its class not riser) is no concern of the stairs
+    cls[labels == 1] = C.OTHER
+    assert not _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
+    # under min_points the remnant's plane is undefined: left as it is
+    cls[labels == 1] = C.OTHER
+    cls[np.flatnonzero(labels == 1)[:2]] = C.RISER
+    assert not _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()

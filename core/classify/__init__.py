@@ -313,6 +313,7 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
                         f"joined it")
     if params.detect_stairs:
         st.start("stairs")
+        n_regions_before_stairs = int(labels.max()) + 1
         wall = None
         if params.sparse_stairs and params.sparse_stairs_without_walls:
             is_hve = np.asarray(prelim) == "hve"
@@ -336,6 +337,12 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
                          min_drop_m=params.stair_level_tolerance_m, max_drop_m=params.stair_riser_max_m)
         cls[top] = C.RISER
         messages.append(f"riser tops: {int(top.sum())} tread points at the top of a riser face joined the riser")
+    if params.detect_stairs and params.stair_unclaimed_other:
+        unclaimed = _unclaimed_stair_points(xyz, cls, labels, n_regions_before_stairs, params.vertical_min_tilt_deg)
+        cls[unclaimed] = C.OTHER
+        if unclaimed.any():
+            messages.append(f"stairs: {int(unclaimed.sum())} tread or riser points on no stair found (of no "
+                            f"region, or left of a segmentation riser that is no face any more) are other")
     if params.walk_levels and params.walk_level_coarse_cell_m > 0:
         # once more on coarse cells, after the stairs (a 1 m cell holds several treads, and
         # their lowest would join the pavement): far from the vehicle a plaza is single
@@ -518,6 +525,32 @@ def _continue_stairs(xyz, cls, labels, found, params, avoid, wall, reach_m=1.0):
     cls[new] = C.RISER
     labels[new] = labels[nearest]
     return len(new)
+
+
+def _unclaimed_stair_points(xyz, cls, labels, n_regions, min_tilt_deg, min_points=3):
+    """Tread and riser points that no stair detector claimed: (N,) bool.
+
+    - Points in no region (``labels < 0``) labelled tread or riser: they took the class
+      of their nearest neighbour (the fragments step), beside a stair often a bush's or a
+      bin's; every stair found makes its points a region of its own (labels
+      ``>= n_regions``), so these are on none.
+    - Riser points of a segmentation region (``0 <= labels < n_regions``) whose remaining
+      riser points (at least *min_points*) fit a plane tilted less than *min_tilt_deg*
+      (Eq. 1): the stairs took the face, and what is left is the floor in front of it that
+      the region growing joined at the corner.
+
+    O(N) (per-region moments by bincount).
+    """
+    from . import geometric, segmentation as seg
+
+    unclaimed = (labels < 0) & np.isin(cls, (C.TREAD, C.RISER))
+    sel = (cls == C.RISER) & (labels >= 0) & (labels < n_regions)
+    if sel.any():
+        lab = np.where(sel, labels, -1)
+        _, normal, _, count = seg.region_planes(xyz, lab, n_regions)
+        flat_region = (count >= min_points) & (geometric.tilt_deg(normal) < min_tilt_deg)
+        unclaimed |= sel & flat_region[np.maximum(lab, 0)]
+    return unclaimed
 
 
 def _add_stairs(cls, labels, found):

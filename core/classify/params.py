@@ -254,6 +254,15 @@ class ClassifierParams:
     """Give the riser the top points of its face that the tread took (core/classify/stair_faces.py):
     a tread point with riser points below it in its scan column, and below its tread's level.
     Benchmark (replayed on the classes of 8837845): tread F1 80.4 -> 83.5, riser 81.8 -> 84.3."""
+    stair_unclaimed_other: bool = True
+    """Tread and riser points on no stair found are other: points in no region, which took
+    the class of their nearest neighbour (beside a stair often tread or riser, for a bush,
+    a bin or a railing's foot), and what is left of a segmentation region classified riser
+    once the stairs took its face, when that is no vertical face (vertical_min_tilt_deg):
+    the floor in front of the step, which the region growing joined at the corner. The
+    stairs (height map, sparse, continuation) make each of their stairs a region of its
+    own. Benchmark (8 scenes): riser F1 93.77 -> 94.37 (FP 458 -> 341, FN 415 -> 441),
+    tread 93.33 -> 93.44 (FP 193 -> 183), sidewalk TP +34."""
     stair_riser_top_column_m: float = 0.015
     """Horizontal radius of a scan column on a riser face (m): about 2.5 sigma of the range
     noise, mostly horizontal on a face seen from the street. Benchmark replay: 0.010 / 0.015 /
