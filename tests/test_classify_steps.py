@@ -1223,3 +1223,40 @@ def test_unclaimed_stair_points_are_fragments_and_flat_remnants_of_riser_regions
     cls[labels == 1] = C.OTHER
     cls[np.flatnonzero(labels == 1)[:2]] = C.RISER
     assert not _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
+
+
+def test_stairs_from_height_map_floor_in_front_of_a_face_in_its_cell_is_no_riser():
+    """A flight whose first face stands mid-cell (x = 2.05 m, cells of 0.1 m): the floor
+    points 2.5-5 cm in front of it share the face's cell, which holds no level; at the floor's
+    height with no face above them they are floor, while the face's own foot row stays
+    riser."""
+    from urban_ground.core.classify.stairs import detect_stairs
+
+    rng = np.random.default_rng(3)
+    pts, true = [], []
+
+    def surface(x0, x1, z, cls, y0=-1.0, y1=2.6):
+        x, y = np.meshgrid(np.arange(x0, x1, 0.02), np.arange(y0, y1, 0.03))
+        pts.append(np.column_stack([x.ravel(), y.ravel(), z + rng.normal(0, 0.004, x.size)]))
+        true.append(np.full(x.size, cls))
+
+    surface(-1.0, 2.05, 0.0, C.SIDEWALK)
+    z, x0 = 0.0, 2.05
+    for k in range(3):
+        Z, Y = np.meshgrid(np.arange(z + 0.005, z + 0.15, 0.02), np.arange(0.0, 1.6, 0.03))
+        pts.append(np.column_stack([x0 + rng.normal(0, 0.003, Z.size), Y.ravel(), Z.ravel()]))
+        true.append(np.full(Z.size, C.RISER))
+        z += 0.15
+        if k < 2:
+            surface(x0 + 0.01, x0 + 0.30, z, C.TREAD, 0.0, 1.6)
+        else:
+            surface(x0 + 0.01, x0 + 3.0, z, C.SIDEWALK)
+        x0 += 0.30
+    xyz, true = np.concatenate(pts), np.concatenate(true)
+    found = detect_stairs(xyz, np.ones(len(xyz), bool), ground=true == C.SIDEWALK)
+    assert found.n_stairs == 1
+    front = (true == C.SIDEWALK) & (xyz[:, 0] >= 2.0) & (xyz[:, 0] < 2.025) & (xyz[:, 1] > 0.1) & (xyz[:, 1] < 1.5)
+    assert front.sum() > 50
+    assert found.riser[front].mean() < 0.02, found.riser[front].mean()
+    face = true == C.RISER
+    assert found.riser[face].mean() > 0.8, found.riser[face].mean()

@@ -182,6 +182,10 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         sloping pavement the same level lies lower in the cells downhill, so with a tread
         above it every pavement point in front of a stair was between a riser's two levels
         (benchmark, this detector's riser points: 916 -> 738 false, 2857 -> 2844 true).
+        Nor is a point at its lower level's height (within point_tolerance_m) without a
+        point more than twice point_tolerance_m above it within foot_radius_m in plan (the
+        foot rule below, for treads): the floor 2-7 cm in front of a face, in the face's
+        cell (benchmark riser points, classifier output: false 341 -> 323, true unchanged).
     open_top_off_levels : bool
         A point taken for the face of a top riser whose upper level was not seen must not
         lie on a level of its own or a nearby cell (within point_tolerance_m): the scan
@@ -505,6 +509,14 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
             linearity = (evals[:, 1] - evals[:, 0]) / np.maximum(evals[:, 1], 1e-12)
             along = np.abs(np.einsum("ij,ij->i", evecs[:, :, 1], _pair_axes(pair_keys, pair_off, code[r])))
             riser_pt[r[(cnt >= 3) & (linearity >= side_wall_min_linearity) & (along >= side_max_cos)]] = False
+    if floor_not_face and riser_pt.any():
+        # ...nor is a point at its lower level's height in a cell of no level (the cell of
+        # a face's foot) without the face above it: the floor just in front of the step
+        r = np.flatnonzero(riser_pt & np.isfinite(best_lo) & (z - best_lo <= tol_pt))
+        if len(r):
+            dist, nbrs = plan_tree.query(p[r, :2], k=8, distance_upper_bound=foot_radius_m)
+            z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
+            riser_pt[r[z_nb.max(axis=1) <= z[r] + 2 * tol_pt]] = False
     # the foot of a face: a point at tread height with face points straight above it
     # (within foot_radius_m in plan) is the riser's lowest row, not tread
     cand = np.flatnonzero(tread_pt)
