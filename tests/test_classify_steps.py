@@ -410,8 +410,9 @@ def test_stairs_from_height_map_the_foot_of_a_wall_is_no_riser():
     xyz, true = np.concatenate([xyz, facade]), np.r_[true, np.full(len(facade), C.OTHER)]
     foot_row = (true == C.TREAD) & (xyz[:, 0] > 3.58)
     args = (xyz, np.ones(len(xyz), bool))
-    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_foot=False)
-    found = detect_stairs(*args, ground=true == C.SIDEWALK)
+    # a foot row 2.5 cm deep: the foot radius reaches all of it (the rule, not the radius, is tested)
+    before = detect_stairs(*args, ground=true == C.SIDEWALK, wall_foot=False, foot_radius_m=0.02)
+    found = detect_stairs(*args, ground=true == C.SIDEWALK, foot_radius_m=0.02)
     assert found.n_stairs == 1 and found.risers_per_stair == [3]
     assert foot_row.sum() > 20 and before.riser[foot_row].all()
     assert not found.riser[foot_row].any()

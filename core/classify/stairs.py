@@ -146,7 +146,7 @@ def _pair_axes(keys, axes, code):
 def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.03, riser_min_m=0.08, riser_max_m=0.22,
                   landing_max_m=2.0, porch_max_area_m2=8.0, min_width_m=0.6, fill_cells=2, percentile=10.0,
                   point_tolerance_m=0.015, cell_max_spread_m=0.04, min_riser_steepness=0.45, tread_min_depth_m=0.15,
-                  foot_radius_m=0.02, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
+                  foot_radius_m=0.015, floor_not_face=True, open_top_off_levels=True, side_max_cos=0.7, reach_cells=2,
                   fragment_reach_cells=5, fragment_max_cells=40, wall_foot=True, wall_face=True,
                   end_min_cells=3, landing_ground_min_depth_m=1.0, side_wall_min_linearity=0.8):
     """Find treads and risers of stairs among the *candidate* points.
@@ -177,6 +177,10 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     foot_radius_m : float
         A tread-height point with a point more than twice point_tolerance_m higher within
         this distance in plan stands at the foot of a face: riser (m; the face is vertical).
+        0.015: a scan column's radius on a face (as stair_riser_top_column_m, 2.5 sigma of
+        the range noise). Benchmark, classifier output, tread / riser F1: 0.010 m 93.60 /
+        94.48, 0.015 m 93.59 / 94.52, 0.020 m 93.44 / 94.49 (tread points at the back of a
+        tread taken for the next face's foot: 0.02 m took more of them).
     floor_not_face : bool
         A point on its own cell's level (within point_tolerance_m) is never riser: on a
         sloping pavement the same level lies lower in the cells downhill, so with a tread
