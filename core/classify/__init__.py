@@ -499,10 +499,10 @@ def _continue_stairs(xyz, cls, labels, found, params, avoid, wall, reach_m=1.0):
     step profile (core/classify/sparse_stairs.py) is fitted to the other points together
     with the height-map stairs' own; a riser point of a fitted profile within *reach_m*
     (m, in plan) of a stair found already (height map or sparse) joins that stair (class
-    and region) when it is "other". Sidewalk points stay sidewalk (on the benchmark they were twice as often the
-    floor in front of a face as its foot) and treads are left as they are (the profile's
-    levels took more wall feet and door sills than treads). Returns the number of points
-    added.
+    and region) when it is "other". Sidewalk points stay sidewalk (on the benchmark they
+    were twice as often the floor in front of a face as its foot) and treads are left as
+    they are (the profile's levels took more wall feet and door sills than treads).
+    Returns the number of points added.
     """
     from scipy.spatial import cKDTree
 

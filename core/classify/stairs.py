@@ -137,6 +137,13 @@ def _join_fragments(level, n_levels, grid, reach, max_cells, max_dz):
 _SIDE_NEIGHBOURS, _SIDE_RADIUS_M = 12, 0.1
 
 
+def _highest_in_plan(tree, xy, z, k, radius_m):
+    """Highest z (M,) among the *k* points of *tree* (built on the points whose heights are
+    *z*) nearest to each of *xy* (M, 2) within *radius_m* in plan; -inf where none."""
+    dist, nbrs = tree.query(xy, k=k, distance_upper_bound=radius_m)
+    return np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf).max(axis=1)
+
+
 def _pair_axes(keys, axes, code):
     """The main axis (2,) of the riser contact of each *code* (level pair key)."""
     pos = np.clip(np.searchsorted(keys, code), 0, len(keys) - 1)
@@ -494,9 +501,8 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
     if wall_face and riser_pt.any():
         # a face that goes on above the upper level is a wall's
         r = np.flatnonzero(riser_pt & np.isfinite(best_hi))
-        dist, nbrs = plan_tree.query(p[r, :2], k=16, distance_upper_bound=foot_radius_m)
-        z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
-        riser_pt[r[z_nb.max(axis=1) > best_hi[r] + riser_min_m + 2 * tol_pt]] = False
+        top = _highest_in_plan(plan_tree, p[r, :2], z, 16, foot_radius_m)
+        riser_pt[r[top > best_hi[r] + riser_min_m + 2 * tol_pt]] = False
     if side_wall_min_linearity is not None and side_max_cos is not None and riser_pt.any():
         # a riser's face runs across its climb; the points of a side wall between the
         # levels of a step line up along it
@@ -518,16 +524,13 @@ def detect_stairs(xyz, candidate, ground=None, cell_m=0.1, level_tolerance_m=0.0
         # a face's foot) without the face above it: the floor just in front of the step
         r = np.flatnonzero(riser_pt & np.isfinite(best_lo) & (z - best_lo <= tol_pt))
         if len(r):
-            dist, nbrs = plan_tree.query(p[r, :2], k=8, distance_upper_bound=foot_radius_m)
-            z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
-            riser_pt[r[z_nb.max(axis=1) <= z[r] + 2 * tol_pt]] = False
+            top = _highest_in_plan(plan_tree, p[r, :2], z, 8, foot_radius_m)
+            riser_pt[r[top <= z[r] + 2 * tol_pt]] = False
     # the foot of a face: a point at tread height with face points straight above it
     # (within foot_radius_m in plan) is the riser's lowest row, not tread
     cand = np.flatnonzero(tread_pt)
     if len(cand):
-        dist, nbrs = plan_tree.query(p[cand, :2], k=8, distance_upper_bound=foot_radius_m)
-        z_nb = np.where(np.isfinite(dist), np.r_[z, -np.inf][np.minimum(nbrs, len(z))], -np.inf)
-        top = z_nb.max(axis=1)
+        top = _highest_in_plan(plan_tree, p[cand, :2], z, 8, foot_radius_m)
         foot = (top > z[cand] + 2 * tol_pt)
         if wall_foot:
             # ...of a riser, no higher than one; the foot row of a wall (on a porch, a
