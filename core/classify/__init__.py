@@ -337,6 +337,15 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
                          min_drop_m=params.stair_level_tolerance_m, max_drop_m=params.stair_riser_max_m)
         cls[top] = C.RISER
         messages.append(f"riser tops: {int(top.sum())} tread points at the top of a riser face joined the riser")
+    if params.detect_stairs and params.stair_corners:
+        from .stair_corners import refine_stair_corners
+
+        before = cls
+        cls = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK, C.RAMP),
+                                   radius_m=params.stair_corner_radius_m, band_m=params.stair_level_tolerance_m)
+        changed = cls != before
+        messages.append(f"stair corners: {int((changed & (cls == C.RISER)).sum())} points joined a face, "
+                        f"{int((changed & (cls != C.RISER)).sum())} its level")
     if params.detect_stairs and params.stair_unclaimed_other:
         unclaimed = _unclaimed_stair_points(xyz, cls, labels, n_regions_before_stairs, params.vertical_min_tilt_deg)
         cls[unclaimed] = C.OTHER

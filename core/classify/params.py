@@ -254,6 +254,15 @@ class ClassifierParams:
     """Give the riser the top points of its face that the tread took (core/classify/stair_faces.py):
     a tread point with riser points below it in its scan column, and below its tread's level.
     Benchmark (replayed on the classes of 8837845): tread F1 80.4 -> 83.5, riser 81.8 -> 84.3."""
+    stair_corners: bool = True
+    """At a nosing or a face's foot, give each tread or riser point to the surface it is
+    nearer to, each distance in that surface's own scatter (core/classify/stair_corners.py):
+    a face's points scatter millimetres about its plane, a tread's far less about its level."""
+    stair_corner_radius_m: float = 0.25
+    """Plan radius of the face line and the level fitted around a corner point (m): several
+    scan columns on the face (scan lines 7-8 cm apart), under a going (0.28 m) so that the
+    next face is out of reach. Benchmark replay: 0.20 / 0.25 / 0.30 m gave 675 / 673 / 696
+    riser errors."""
     stair_unclaimed_other: bool = True
     """Tread and riser points on no stair found are other: points in no region, which took
     the class of their nearest neighbour (beside a stair often tread or riser, for a bush,
@@ -355,6 +364,7 @@ class ClassifierParams:
                                                  "0 <= stair_landing_ground_min_depth_m <= stair_landing_max_m"),
             "walk_level_tread_share": (0 < self.walk_level_tread_share <= 1, "0 < walk_level_tread_share <= 1"),
             "stair_riser_top_column_m": (0.001 <= self.stair_riser_top_column_m <= 0.2, "0.001 <= stair_riser_top_column_m <= 0.2"),
+            "stair_corner_radius_m": (0.02 <= self.stair_corner_radius_m <= 0.3, "0.02 <= stair_corner_radius_m <= 0.3"),
             "curb_bevel_m": (0 < self.curb_bevel_m <= 0.2, "0 < curb_bevel_m <= 0.2"),
             "curb_face_column_m": (0 < self.curb_face_column_m <= 0.1, "0 < curb_face_column_m <= 0.1"),
             "curb_face_foot_front_m": (0 <= self.curb_face_foot_front_m <= self.curb_face_column_m,

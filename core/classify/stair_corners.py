@@ -1,0 +1,160 @@
+"""Stair corners: a point at a nosing or at the foot of a face goes to the nearer surface.
+
+Beyond the paper. Near the edge where a tread meets a riser, both the height map (cell
+levels, ``point_tolerance_m``) and the riser-top and foot rules decide on height alone, with
+tolerances of a centimetre or more. The two surfaces are measured very differently: a
+tread's points lie within a millimetre or two of its level (the range noise runs mostly
+along the ray, which meets a tread at a grazing angle), a face's points scatter several
+millimetres in front of and behind its plane (the ray meets it nearly head on). So a point
+a few millimetres below a nosing may well be the face's, and one a centimetre in front of
+a face, at the level's height, is the tread's.
+
+Here every tread or riser point with a face beside it and a level at its height is given to
+the surface it is nearer to, each distance counted in that surface's own scatter:
+
+- the face: a line fitted in plan to the riser points within ``radius_m`` (PCA, refitted once
+  on the points within 2.5 sigma); the point's distance to it, in units of ``sigma_face``;
+- the level: the median height of the tread (or floor) points within ``radius_m`` at the
+  point's height (within ``band_m``) and clear of the face; the point's height above or
+  below it, in units of ``sigma_level``.
+
+The point is riser when the first is the smaller. Both scatters (1.4826 x the median
+absolute residual) are pooled over the cloud's corners: a corner has too few points for a
+sigma of its own. On the benchmark they come out 4-5 mm (face) and 1.5 mm (level: the
+millimetre of the LAS coordinates; the tread's own noise is below it).
+
+Measured on the benchmark's straight stairs with the generator's true planes instead of
+fitted ones, this rule makes 300 errors at the corners where the height rules make 385; with
+fitted planes, applied to the classes of 12e844e, riser errors went 758 -> 673 over the eight
+scenes. Skipped (class kept) where the riser points around do not line up in plan (a corner
+of two faces, two faces of a shallow going) or no level is found.
+
+Cost: two k-nearest queries in plan over the tread and riser points only (a few thousand in a
+street) and a 2 x 2 eigen-decomposition per point: O(M k log M) for M such points.
+"""
+import numpy as np
+from scipy.spatial import cKDTree
+
+__all__ = ["refine_stair_corners"]
+
+_MAD = 1.4826  # median absolute deviation -> sigma of a normal distribution
+
+
+def _masked_median(values, mask):
+    """Row medians of *values* (M, K) over *mask* (M, K); NaN where a row has none."""
+    v = np.where(mask, values, np.nan)
+    out = np.full(len(v), np.nan)
+    ok = mask.any(axis=1)
+    if ok.any():
+        out[ok] = np.nanmedian(v[ok], axis=1)
+    return out
+
+
+def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radius_m=0.25, band_m=0.03, k=48,
+                         min_face_points=6, min_linearity=0.9, min_sigma_m=0.001):
+    """New classes for the tread and riser points at the corners of steps.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3) float64
+    cls : ndarray (N,) class codes
+    tread_code, riser_code : int
+    floor_codes : tuple of int
+        Classes that are a level too (the pavement in front of a first step).
+    radius_m : float
+        Plan radius of the face and the level around a point (m); well under a going
+        (0.28 m), so one face and its two levels.
+    band_m : float
+        A level is looked for within this height of the point (m): the stair level
+        tolerance; a riser is higher (>= 0.08 m).
+    k : int
+        Neighbours looked at per point, for the face and for the level (32 and 48 gave
+        the same errors to 3 points).
+    min_face_points : int
+        Fewer riser points around: no face to measure against, the class stays.
+    min_linearity : float
+        The riser points around must line up in plan ((l1 - l2) / l1 of their scatter):
+        a face's plane, not a corner of two faces nor two faces of a shallow going
+        (0.8 changed 1 point).
+    min_sigma_m : float
+        Floor of both scatters (m): a handful of points can line up too well.
+
+    Returns
+    -------
+    new_cls : ndarray (N,) class codes, only tread and riser points changed
+
+    Raises
+    ------
+    ValueError
+        If the arrays do not match or a distance is not positive.
+    """
+    xyz = np.asarray(xyz, dtype=np.float64)
+    cls = np.asarray(cls)
+    if xyz.ndim != 2 or xyz.shape[1] != 3 or len(cls) != len(xyz):
+        raise ValueError(f"xyz must be (N, 3) and cls (N,); got {xyz.shape} and {cls.shape}")
+    if min(radius_m, band_m, min_sigma_m) <= 0 or k < min_face_points or min_face_points < 3:
+        raise ValueError("radius_m, band_m, min_sigma_m must be > 0 and 3 <= min_face_points <= k")
+    new_cls = cls.copy()
+    riser = np.flatnonzero(cls == riser_code)
+    level_pts = np.flatnonzero(np.isin(cls, (tread_code,) + tuple(floor_codes)))
+    cand = np.flatnonzero(np.isin(cls, (tread_code, riser_code)))
+    if len(riser) < min_face_points or not len(level_pts) or not len(cand):
+        return new_cls
+    # the face: riser points around in plan, a line through them (PCA), refitted on inliers
+    kf = min(k, len(riser))
+    dist, near = cKDTree(xyz[riser, :2]).query(xyz[cand, :2], k=kf, distance_upper_bound=radius_m)
+    dist, near = dist.reshape(len(cand), kf), near.reshape(len(cand), kf)
+    w = np.isfinite(dist) & (riser[np.minimum(near, len(riser) - 1)] != cand[:, None])  # not itself
+    keep = w.sum(axis=1) >= min_face_points
+    cand, w, near = cand[keep], w[keep], near[keep]
+    if not len(cand):
+        return new_cls
+    pts = xyz[riser[np.minimum(near, len(riser) - 1)], :2]  # (M, K, 2)
+    normal = np.zeros((len(cand), 2))
+    centre = np.zeros((len(cand), 2))
+    linearity = np.zeros(len(cand))
+    for _ in range(2):
+        wf = w.astype(np.float64)
+        cnt = np.maximum(wf.sum(axis=1), 1.0)
+        centre = (wf[:, :, None] * pts).sum(axis=1) / cnt[:, None]
+        d = (pts - centre[:, None, :]) * wf[:, :, None]
+        evals, evecs = np.linalg.eigh(np.einsum("mki,mkj->mij", d, d))
+        linearity = (evals[:, 1] - evals[:, 0]) / np.maximum(evals[:, 1], 1e-12)
+        normal = evecs[:, :, 0]  # across the face, in plan
+        res = np.abs(np.einsum("mki,mi->mk", pts - centre[:, None, :], normal))
+        sigma_face = np.maximum(_MAD * _masked_median(res, w), min_sigma_m)
+        w = w & (res <= 2.5 * sigma_face[:, None])
+    res = np.abs(np.einsum("mki,mi->mk", pts - centre[:, None, :], normal))
+    sigma_face = np.maximum(_MAD * _masked_median(res, w), min_sigma_m)
+    to_face = np.abs(np.einsum("mi,mi->m", xyz[cand, :2] - centre, normal))
+    ok = (w.sum(axis=1) >= min_face_points) & (linearity >= min_linearity)
+    # the level: tread or floor points around at the point's height, clear of the face
+    kl = min(k, len(level_pts))
+    dist, near = cKDTree(xyz[level_pts, :2]).query(xyz[cand, :2], k=kl, distance_upper_bound=radius_m)
+    dist, near = dist.reshape(len(cand), kl), near.reshape(len(cand), kl)
+    found = np.isfinite(dist)
+    lp = level_pts[np.minimum(near, len(level_pts) - 1)]
+    z_l = xyz[lp, 2]
+    clear = np.abs(np.einsum("mki,mi->mk", xyz[lp, :2] - centre[:, None, :], normal)) > 2.5 * sigma_face[:, None]
+    at = found & clear & (np.abs(z_l - xyz[cand, 2][:, None]) < band_m) & (lp != cand[:, None])
+    level_z = _masked_median(z_l, at)
+    sigma_level = np.maximum(_MAD * _masked_median(np.abs(z_l - level_z[:, None]), at), min_sigma_m)
+    ok &= at.sum(axis=1) >= 3
+    above_level = np.abs(xyz[cand, 2] - level_z)
+    if not ok.any():
+        return new_cls
+    # one scatter per surface kind for the cloud: a handful of points per corner gives a
+    # noisy sigma of its own (pooled: benchmark riser errors 466 -> 456 on five scenes)
+    face_score = to_face / np.median(sigma_face[ok])
+    level_score = above_level / np.median(sigma_level[ok])
+    is_riser = face_score < level_score
+    # a riser point that goes to the level takes the level's class: the most common one of
+    # the level points around (the pavement before a first step, the foot of whose face
+    # the height rules may have made tread)
+    codes = np.array((tread_code,) + tuple(floor_codes))
+    votes = np.stack([(at & (cls[lp] == c)).sum(axis=1) for c in codes], axis=1)
+    level_cls = codes[np.argmax(votes, axis=1)]
+    new_cls[cand[ok & is_riser]] = riser_code
+    back = ok & ~is_riser & (cls[cand] == riser_code)
+    new_cls[cand[back]] = level_cls[back]
+    return new_cls
