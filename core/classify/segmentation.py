@@ -20,14 +20,19 @@ def relabel(labels, min_points=1):
     valid = labels >= 0
     if not valid.any():
         return out
-    uniq, inverse, counts = np.unique(labels[valid], return_inverse=True, return_counts=True)
+    lab = labels[valid]
+    # sizes by bincount and a lookup table: O(N + max label), where np.unique sorted all N
+    # labels (it was a tenth of the run, called after every step that makes regions)
+    counts_all = np.bincount(lab)
+    present = np.flatnonzero(counts_all)  # the labels in use, increasing (np.unique's order)
+    counts = counts_all[present]
     order = np.argsort(-counts, kind="stable")
     rank = np.empty_like(order)
     rank[order] = np.arange(len(order))
-    keep = counts >= min_points
-    new = np.where(keep, rank, -1)
     # ranks of kept labels are contiguous because sizes are sorted
-    out[valid] = new[inverse]
+    lut = np.full(len(counts_all), -1, dtype=np.int32)
+    lut[present] = np.where(counts >= min_points, rank, -1)
+    out[valid] = lut[lab]
     return out
 
 
