@@ -1331,3 +1331,26 @@ def test_stair_corners_leave_corners_of_two_faces_and_bad_input():
         refine_stair_corners(xyz[:, :2], cls, C.TREAD, C.RISER)
     with pytest.raises(ValueError):
         refine_stair_corners(xyz, cls, C.TREAD, C.RISER, radius_m=0)
+
+
+def test_relabel_numbers_regions_by_decreasing_size_and_drops_small_ones():
+    """Labels 0..R-1 by decreasing size, ties in the order of the old labels, regions under
+    min_points and the excluded points -1; any label values (gaps, large ids)."""
+    from urban_ground.core.classify.segmentation import relabel
+
+    labels = np.array([7, 7, 3, -1, 900, 900, 900, 3, 12, 7, 5, 5])
+    # sizes: 7 -> 3, 900 -> 3, 3 -> 2, 5 -> 2, 12 -> 1
+    np.testing.assert_array_equal(relabel(labels), [0, 0, 2, -1, 1, 1, 1, 2, 4, 0, 3, 3])
+    np.testing.assert_array_equal(relabel(labels, min_points=2), [0, 0, 2, -1, 1, 1, 1, 2, -1, 0, 3, 3])
+    np.testing.assert_array_equal(relabel(labels, min_points=4), np.full(12, -1))
+    assert relabel(np.full(4, -1)).tolist() == [-1] * 4
+    rng = np.random.default_rng(0)
+    big = rng.integers(-1, 5000, 20000)
+    out = relabel(big, min_points=3)
+    assert out.dtype == np.int32
+    sizes = np.bincount(out[out >= 0])
+    assert (np.diff(sizes) <= 0).all() and sizes.min() >= 3
+    # the same partition of the points that stay
+    kept = out >= 0
+    pairs = np.unique(np.column_stack([big[kept], out[kept]]), axis=0)
+    assert len(np.unique(pairs[:, 0])) == len(pairs) == len(np.unique(pairs[:, 1]))
