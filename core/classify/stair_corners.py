@@ -35,6 +35,8 @@ street) and a 2 x 2 eigen-decomposition per point: O(M k log M) for M such point
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .stair_faces import points_and_classes
+
 __all__ = ["refine_stair_corners"]
 
 _MAD = 1.4826  # median absolute deviation -> sigma of a normal distribution
@@ -88,10 +90,7 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
     ValueError
         If the arrays do not match or a distance is not positive.
     """
-    xyz = np.asarray(xyz, dtype=np.float64)
-    cls = np.asarray(cls)
-    if xyz.ndim != 2 or xyz.shape[1] != 3 or len(cls) != len(xyz):
-        raise ValueError(f"xyz must be (N, 3) and cls (N,); got {xyz.shape} and {cls.shape}")
+    xyz, cls = points_and_classes(xyz, cls)
     if min(radius_m, band_m, min_sigma_m) <= 0 or k < min_face_points or min_face_points < 3:
         raise ValueError("radius_m, band_m, min_sigma_m must be > 0 and 3 <= min_face_points <= k")
     new_cls = cls.copy()

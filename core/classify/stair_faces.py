@@ -24,6 +24,15 @@ from scipy.spatial import cKDTree
 __all__ = ["riser_tops"]
 
 
+def points_and_classes(xyz, cls):
+    """*xyz* as (N, 3) float64 and *cls* as (N,) arrays; ValueError if they do not match."""
+    xyz = np.asarray(xyz, dtype=np.float64)
+    cls = np.asarray(cls)
+    if xyz.ndim != 2 or xyz.shape[1] != 3 or cls.shape != (len(xyz),):
+        raise ValueError(f"xyz must be (N, 3) and cls (N,); got {xyz.shape} and {cls.shape}")
+    return xyz, cls
+
+
 def riser_tops(xyz, cls, tread_code, riser_code, column_m=0.015, min_drop_m=0.03, max_drop_m=0.22,
                level_radius_m=0.25, k=12):
     """The tread points that are the top of a riser face.
@@ -55,10 +64,7 @@ def riser_tops(xyz, cls, tread_code, riser_code, column_m=0.015, min_drop_m=0.03
     ValueError
         If the arrays do not match or a distance is not positive.
     """
-    xyz = np.asarray(xyz, dtype=np.float64)
-    cls = np.asarray(cls)
-    if xyz.ndim != 2 or xyz.shape[1] != 3 or len(cls) != len(xyz):
-        raise ValueError(f"xyz must be (N, 3) and cls (N,); got {xyz.shape} and {cls.shape}")
+    xyz, cls = points_and_classes(xyz, cls)
     if min(column_m, min_drop_m, level_radius_m) <= 0 or max_drop_m <= min_drop_m:
         raise ValueError("column_m, min_drop_m, level_radius_m must be > 0 and max_drop_m > min_drop_m")
     top = np.zeros(len(xyz), dtype=bool)
