@@ -1263,7 +1263,7 @@ def test_stairs_from_height_map_floor_in_front_of_a_face_in_its_cell_is_no_riser
     assert found.riser[face].mean() > 0.8, found.riser[face].mean()
 
 
-def _corner_flight(rng, risers=(0.15, 0.17, 0.16), going_m=0.30, lines_m=0.075, width_m=1.5):
+def _corner_flight(rng, risers=(0.15, 0.17, 0.16), going_m=0.30, lines_m=0.075, width_m=1.5, face_sigma_m=0.004):
     """A flight with scan lines across it, its corners sampled closely: per line, face
     points scattered 4 mm about the face's plane from 2 mm above its foot to 1 mm below
     its nosing, tread (and pavement) points 1 mm about their level up to 1 mm from the
@@ -1278,7 +1278,7 @@ def _corner_flight(rng, risers=(0.15, 0.17, 0.16), going_m=0.30, lines_m=0.075, 
             x0 = 1.0 + k * going_m
             zf = np.r_[z0 + rng.uniform(0.002, 0.012, 3), np.arange(z0 + 0.02, z0 + h - 0.02, 0.03),
                        z0 + h - rng.uniform(0.001, 0.012, 3)]
-            pts.append(np.column_stack([x0 + rng.normal(0, 0.004, zf.size), np.full(zf.size, y), zf]))
+            pts.append(np.column_stack([x0 + rng.normal(0, face_sigma_m, zf.size), np.full(zf.size, y), zf]))
             true.append(np.full(zf.size, C.RISER))
             z0 += h
             xt = np.r_[x0 + rng.uniform(0.001, 0.03, 3), np.arange(x0 + 0.04, x0 + going_m - 0.04, 0.03),
@@ -1354,3 +1354,28 @@ def test_relabel_numbers_regions_by_decreasing_size_and_drops_small_ones():
     kept = out >= 0
     pairs = np.unique(np.column_stack([big[kept], out[kept]]), axis=0)
     assert len(np.unique(pairs[:, 0])) == len(pairs) == len(np.unique(pairs[:, 1]))
+
+
+def test_stair_corners_pool_the_scatter_per_stair():
+    """With the stairs given (their regions), a stair's corners depend on its own points
+    only: a far, noisier flight elsewhere in the cloud (or in another tile) changes nothing."""
+    from urban_ground.core.classify.stair_corners import refine_stair_corners
+
+    def height_rule(xyz, true):
+        levels = np.r_[0.0, np.cumsum((0.15, 0.17, 0.16))]
+        near = np.min(np.abs(xyz[:, 2][:, None] - levels[None, :]), axis=1) < 0.015
+        return np.where(true == C.SIDEWALK, C.SIDEWALK, np.where(near, C.TREAD, C.RISER)).astype(np.uint8)
+
+    a_xyz, a_true = _corner_flight(np.random.default_rng(21))
+    b_xyz, b_true = _corner_flight(np.random.default_rng(22), face_sigma_m=0.015)
+    b_xyz = b_xyz + [20.0, 0.0, 0.0]
+    xyz, true = np.vstack([a_xyz, b_xyz]), np.r_[a_true, b_true]
+    cls = height_rule(xyz, true)
+    groups = np.repeat([0, 1], [len(a_xyz), len(b_xyz)])
+    alone = refine_stair_corners(a_xyz, cls[:len(a_xyz)], C.TREAD, C.RISER, floor_codes=(C.SIDEWALK,),
+                                 groups=groups[:len(a_xyz)])
+    both = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK,), groups=groups)
+    np.testing.assert_array_equal(both[:len(a_xyz)], alone)
+    # pooled over the whole cloud instead, the noisy flight's scatter moves the first's answer
+    whole = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK,))
+    assert (whole[:len(a_xyz)] != alone).sum() > 5, (whole[:len(a_xyz)] != alone).sum()

@@ -342,7 +342,8 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
 
         before = cls
         cls = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK, C.RAMP),
-                                   radius_m=params.stair_corner_radius_m, band_m=params.stair_level_tolerance_m)
+                                   radius_m=params.stair_corner_radius_m, band_m=params.stair_level_tolerance_m,
+                                   groups=labels)
         changed = cls != before
         messages.append(f"stair corners: {int((changed & (cls == C.RISER)).sum())} points joined a face, "
                         f"{int((changed & (cls != C.RISER)).sum())} its level")

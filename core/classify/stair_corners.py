@@ -19,9 +19,10 @@ the surface it is nearer to, each distance counted in that surface's own scatter
   below it, in units of ``sigma_level``.
 
 The point is riser when the first is the smaller. Both scatters (1.4826 x the median
-absolute residual) are pooled over the cloud's corners: a corner has too few points for a
-sigma of its own. On the benchmark they come out 4-5 mm (face) and 1.5 mm (level: the
-millimetre of the LAS coordinates; the tread's own noise is below it).
+absolute residual) are pooled over the corners of each stair (its region): a corner has
+too few points for a sigma of its own, and a stair's answer then depends on its own points
+only. On the benchmark they come out at 3-7 mm (face) and 1-1.5 mm (level: the millimetre
+of the LAS coordinates; the tread's own noise is below it).
 
 Measured on the benchmark's straight stairs with the generator's true planes instead of
 fitted ones, this rule makes 300 errors at the corners where the height rules make 385; with
@@ -35,6 +36,7 @@ street) and a 2 x 2 eigen-decomposition per point: O(M k log M) for M such point
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..geometry import group_median
 from .stair_faces import points_and_classes
 
 __all__ = ["refine_stair_corners"]
@@ -53,7 +55,7 @@ def _masked_median(values, mask):
 
 
 def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radius_m=0.25, band_m=0.03, k=48,
-                         min_face_points=6, min_linearity=0.9, min_sigma_m=0.001):
+                         min_face_points=6, min_linearity=0.9, min_sigma_m=0.001, groups=None):
     """New classes for the tread and riser points at the corners of steps.
 
     Parameters
@@ -80,6 +82,9 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
         (0.8 changed 1 point).
     min_sigma_m : float
         Floor of both scatters (m): a handful of points can line up too well.
+    groups : ndarray (N,) int, optional
+        The stair of each point (its region): the scatters are pooled per stair. None:
+        over the whole cloud.
 
     Returns
     -------
@@ -142,10 +147,16 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
     above_level = np.abs(xyz[cand, 2] - level_z)
     if not ok.any():
         return new_cls
-    # one scatter per surface kind for the cloud: a handful of points per corner gives a
-    # noisy sigma of its own (pooled: benchmark riser errors 466 -> 456 on five scenes)
-    face_score = to_face / np.median(sigma_face[ok])
-    level_score = above_level / np.median(sigma_level[ok])
+    # one scatter per surface kind and stair: a handful of points per corner gives a noisy
+    # sigma of its own (pooled: benchmark riser errors 466 -> 456 on five scenes), and per
+    # stair the answer depends on that stair's points only (a strip or tile holding the
+    # stair gives the single pass's), its range from the scanner setting its noise
+    group = np.zeros(len(cand), np.int64) if groups is None else np.asarray(groups)[cand].astype(np.int64)
+    keys, face_med = group_median(group[ok], sigma_face[ok], upper=False)
+    _, level_med = group_median(group[ok], sigma_level[ok], upper=False)
+    at_key = np.clip(np.searchsorted(keys, group), 0, len(keys) - 1)  # ok rows always find theirs
+    face_score = to_face / face_med[at_key]
+    level_score = above_level / level_med[at_key]
     is_riser = face_score < level_score
     # a riser point that goes to the level takes the level's class: the most common one of
     # the level points around (the pavement before a first step, the foot of whose face
