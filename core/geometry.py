@@ -1,7 +1,7 @@
 """Small geometric helpers shared by the generator, the classifier and the feature layers."""
 import numpy as np
 
-__all__ = ["resample_polyline", "group_sorted", "group_median", "reach_offsets", "grid_levels", "near_points"]
+__all__ = ["resample_polyline", "group_sorted", "group_median", "row_median", "reach_offsets", "grid_levels", "near_points"]
 
 
 def resample_polyline(path, step_m):
@@ -75,6 +75,16 @@ def group_median(keys, values, upper=True):
     if upper:
         return uniq, hi
     return uniq, 0.5 * (v[start + (count - 1) // 2] + hi)
+
+
+def row_median(values, mask):
+    """Median of each row of *values* (M, K >= 1) over its *mask* (M, K) entries; NaN
+    where a row has none. O(M K log K): one sort, the masked-out entries as NaN sorting last (as
+    np.nanmedian, whose masked arrays were a quarter of the tree-pit step's time)."""
+    v = np.sort(np.where(mask, values, np.nan), axis=1)
+    n = np.asarray(mask).sum(axis=1)
+    rows = np.arange(len(v))
+    return 0.5 * (v[rows, np.maximum(n - 1, 0) // 2] + v[rows, n // 2])
 
 
 def reach_offsets(reach):

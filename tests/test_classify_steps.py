@@ -708,6 +708,22 @@ def test_group_sorted_is_a_sort_by_key_then_value():
     assert [len(a) for a in group_sorted(np.zeros(0, int), np.zeros(0))] == [0, 0, 0, 0]
 
 
+def test_row_median_is_the_median_of_each_rows_masked_entries():
+    from urban_ground.core.geometry import row_median
+
+    rng = np.random.default_rng(8)
+    values = np.round(rng.normal(size=(400, 9)), 2)  # ties within rows
+    mask = rng.random((400, 9)) < 0.6
+    mask[:5] = False  # rows with nothing: NaN
+    got = row_median(values, mask)
+    assert np.isnan(got[:5]).all()
+    want = [np.median(v[m]) for v, m in zip(values[5:], mask[5:])]
+    np.testing.assert_array_equal(got[5:], want)
+    # what is masked out never counts, not even a NaN or an infinity there
+    values[~mask] = np.where(rng.random((~mask).sum()) < 0.5, np.nan, np.inf)
+    np.testing.assert_array_equal(row_median(values, mask)[5:], want)
+
+
 def test_ground_variance_in_chunks_is_the_variance_of_the_whole_query():
     """Alg. 5's k-neighbour variance computed chunk by chunk (knn keep=) against the PCA of
     the full (N, k) neighbour table."""

@@ -22,7 +22,7 @@ def relabel(labels, min_points=1):
         return out
     lab = labels[valid]
     # sizes by bincount and a lookup table: O(N + max label), where np.unique sorted all N
-    # labels (it was a tenth of the run, called after every step that makes regions)
+    # labels (2 s of a 1.5 M-point run, called after every step that makes regions)
     counts_all = np.bincount(lab)
     present = np.flatnonzero(counts_all)  # the labels in use, increasing (np.unique's order)
     counts = counts_all[present]

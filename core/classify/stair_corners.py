@@ -36,22 +36,12 @@ street) and a 2 x 2 eigen-decomposition per point: O(M k log M) for M such point
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..geometry import group_median
+from ..geometry import group_median, row_median
 from .stair_faces import points_and_classes
 
 __all__ = ["refine_stair_corners"]
 
 _MAD = 1.4826  # median absolute deviation -> sigma of a normal distribution
-
-
-def _masked_median(values, mask):
-    """Row medians of *values* (M, K) over *mask* (M, K); NaN where a row has none."""
-    v = np.where(mask, values, np.nan)
-    out = np.full(len(v), np.nan)
-    ok = mask.any(axis=1)
-    if ok.any():
-        out[ok] = np.nanmedian(v[ok], axis=1)
-    return out
 
 
 def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radius_m=0.25, band_m=0.03, k=48,
@@ -66,8 +56,11 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
     floor_codes : tuple of int
         Classes that are a level too (the pavement in front of a first step).
     radius_m : float
-        Plan radius of the face and the level around a point (m); well under a going
-        (0.28 m), so one face and its two levels.
+        Plan radius of the face and the level around a point (m). A scan line leaves
+        one column of points on a face; the face's line needs several columns (lines
+        are 7-8 cm apart at street scan rates), and stays under a going (0.28 m), so
+        that the next face is out of reach. Benchmark: 0.20 / 0.25 / 0.30 m gave 675 /
+        673 / 696 riser errors.
     band_m : float
         A level is looked for within this height of the point (m): the stair level
         tolerance; a riser is higher (>= 0.08 m).
@@ -108,16 +101,14 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
     kf = min(k, len(riser))
     dist, near = cKDTree(xyz[riser, :2]).query(xyz[cand, :2], k=kf, distance_upper_bound=radius_m)
     dist, near = dist.reshape(len(cand), kf), near.reshape(len(cand), kf)
-    w = np.isfinite(dist) & (riser[np.minimum(near, len(riser) - 1)] != cand[:, None])  # not itself
+    face_pt = riser[np.minimum(near, len(riser) - 1)]
+    w = np.isfinite(dist) & (face_pt != cand[:, None])  # not itself
     keep = w.sum(axis=1) >= min_face_points
-    cand, w, near = cand[keep], w[keep], near[keep]
+    cand, w = cand[keep], w[keep]
     if not len(cand):
         return new_cls
-    pts = xyz[riser[np.minimum(near, len(riser) - 1)], :2]  # (M, K, 2)
-    normal = np.zeros((len(cand), 2))
-    centre = np.zeros((len(cand), 2))
-    linearity = np.zeros(len(cand))
-    for _ in range(2):
+    pts = xyz[face_pt[keep], :2]  # (M, K, 2)
+    for _ in range(2):  # fit, keep the points within 2.5 sigma, fit again
         wf = w.astype(np.float64)
         cnt = np.maximum(wf.sum(axis=1), 1.0)
         centre = (wf[:, :, None] * pts).sum(axis=1) / cnt[:, None]
@@ -126,10 +117,9 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
         linearity = (evals[:, 1] - evals[:, 0]) / np.maximum(evals[:, 1], 1e-12)
         normal = evecs[:, :, 0]  # across the face, in plan
         res = np.abs(np.einsum("mki,mi->mk", pts - centre[:, None, :], normal))
-        sigma_face = np.maximum(_MAD * _masked_median(res, w), min_sigma_m)
+        sigma_face = np.maximum(_MAD * row_median(res, w), min_sigma_m)
         w = w & (res <= 2.5 * sigma_face[:, None])
-    res = np.abs(np.einsum("mki,mi->mk", pts - centre[:, None, :], normal))
-    sigma_face = np.maximum(_MAD * _masked_median(res, w), min_sigma_m)
+    sigma_face = np.maximum(_MAD * row_median(res, w), min_sigma_m)
     to_face = np.abs(np.einsum("mi,mi->m", xyz[cand, :2] - centre, normal))
     ok = (w.sum(axis=1) >= min_face_points) & (linearity >= min_linearity)
     # the level: tread or floor points around at the point's height, clear of the face
@@ -141,8 +131,8 @@ def refine_stair_corners(xyz, cls, tread_code, riser_code, floor_codes=(), radiu
     z_l = xyz[lp, 2]
     clear = np.abs(np.einsum("mki,mi->mk", xyz[lp, :2] - centre[:, None, :], normal)) > 2.5 * sigma_face[:, None]
     at = found & clear & (np.abs(z_l - xyz[cand, 2][:, None]) < band_m) & (lp != cand[:, None])
-    level_z = _masked_median(z_l, at)
-    sigma_level = np.maximum(_MAD * _masked_median(np.abs(z_l - level_z[:, None]), at), min_sigma_m)
+    level_z = row_median(z_l, at)
+    sigma_level = np.maximum(_MAD * row_median(np.abs(z_l - level_z[:, None]), at), min_sigma_m)
     ok &= at.sum(axis=1) >= 3
     above_level = np.abs(xyz[cand, 2] - level_z)
     if not ok.any():

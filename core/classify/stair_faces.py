@@ -21,6 +21,8 @@ Cost: two k-nearest queries over the tread and riser points only (a few thousand
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..geometry import row_median
+
 __all__ = ["riser_tops"]
 
 
@@ -85,8 +87,8 @@ def riser_tops(xyz, cls, tread_code, riser_code, column_m=0.015, min_drop_m=0.03
     n_level = min(48, len(tread))
     dist, near = cKDTree(xyz[tread, :2]).query(xyz[cand, :2], k=n_level, distance_upper_bound=level_radius_m)
     dist, near = dist.reshape(len(cand), -1), near.reshape(len(cand), -1)
-    z_near = np.where(np.isfinite(dist), xyz[tread[np.minimum(near, len(tread) - 1)], 2], np.nan)
-    z_near[np.abs(z_near - xyz[cand, 2][:, None]) >= min_drop_m] = np.nan
-    level = np.nanmedian(z_near, axis=1)  # the point itself is always there: never all-NaN
+    z_near = xyz[tread[np.minimum(near, len(tread) - 1)], 2]
+    at_level = np.isfinite(dist) & (np.abs(z_near - xyz[cand, 2][:, None]) < min_drop_m)
+    level = row_median(z_near, at_level)  # the point itself is always there: never empty
     top[cand[xyz[cand, 2] < level]] = True
     return top

@@ -22,7 +22,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from ..geometry import group_sorted
+from ..geometry import group_sorted, row_median
 from .segmentation import connected_components_within
 
 __all__ = ["find_tree_pits"]
@@ -72,12 +72,8 @@ def find_tree_pits(xyz, cls, walk_code, other_code, index, distance, min_rise_m=
     # 1. trunks: other points 0.3-1.2 m above the walkable ground within 1.5 m of them
     dist, nn = walk_tree.query(xyz[other, :2], k=8, distance_upper_bound=1.5, workers=-1)
     has = np.isfinite(dist)
-    # the median of each row's found neighbours (NaN sorts last: the middle of the first
-    # n_found values; np.nanmedian's masked arrays took a quarter of this function's time)
-    z_sorted = np.sort(np.where(has, xyz[walk[np.minimum(nn, len(walk) - 1)], 2], np.nan), axis=1)
+    ground = row_median(xyz[walk[np.minimum(nn, len(walk) - 1)], 2], has)  # of the found neighbours
     n_found = has.sum(axis=1)
-    rows = np.arange(len(other))
-    ground = 0.5 * (z_sorted[rows, np.maximum(n_found - 1, 0) // 2] + z_sorted[rows, n_found // 2])
     h = xyz[other, 2] - ground
     band = other[(n_found > 0) & (h > 0.3) & (h < 1.2)]
     if len(band) < 20:
