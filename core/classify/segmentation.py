@@ -117,7 +117,7 @@ def planar_segmentation(xyz, normals, residual, normal_threshold_rad=0.5, distan
     return labels
 
 
-def connected_components_within(labels, index, distance, radius):
+def connected_components_within(labels, index, distance, radius, first_k=8):
     """Connected components of the graph "same label and closer than *radius*".
 
     Parameters
@@ -127,10 +127,21 @@ def connected_components_within(labels, index, distance, radius):
     radius : float or ndarray (N,)
         Edge length limit, per point when an array (an edge is kept when shorter than
         the larger radius of its two ends).
+    first_k : int
+        The components are found in two passes: on the edges to the *first_k* nearest
+        neighbours, then on the few links that the farther neighbours add between those
+        components. The answer is that of the whole graph; the second pass only saves
+        scipy's transpose of it (csc_tocsr, 4 of the split's 5 s on 1.5 M points x 50
+        neighbours), which the small first graph and the contracted second one make cheap.
 
     Returns
     -------
-    comp : ndarray (N,) int32, component id; -1 where labels is -1
+    comp : ndarray (N,) int32, component id; -1 where labels is -1. Components are
+        numbered as scipy numbers those of the whole graph: by their lowest point.
+
+    Notes
+    -----
+    O(N k) for the edges, plus the sort of the links between first-pass components.
     """
     from ..parallel import map_chunks
 
@@ -150,15 +161,20 @@ def connected_components_within(labels, index, distance, radius):
     if few:
         node_of = np.full(n, -1, dtype=np.int64)
         node_of[nodes] = np.arange(m)
+    k1 = int(min(max(first_k, 1), index.shape[1]))
+
+    def kept(sl, cols):
+        # the neighbours in columns *cols* of a chunk of nodes that an edge joins to it
+        own = nodes[sl] if few else sl
+        nbr = index[own, cols]
+        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
+        keep = (distance[own, cols] < limit) & (labels[nbr] == labels[own][:, None]) & valid[own][:, None]
+        return keep, (node_of[nbr] if few else nbr)
 
     def edges(sl):
-        # the kept neighbours of a chunk of nodes, row-major: they are already the CSR
-        # layout, so no (row, col) list is built and nothing is sorted
-        own = nodes[sl] if few else sl
-        nbr = index[own]
-        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
-        keep = (distance[own] < limit) & (labels[nbr] == labels[own][:, None]) & valid[own][:, None]
-        return keep.sum(axis=1), (node_of[nbr[keep]] if few else nbr[keep])
+        # row-major: already the CSR layout, so no (row, col) list is built and nothing sorted
+        keep, nbr = kept(sl, slice(0, k1))
+        return keep.sum(axis=1), nbr[keep]
 
     parts = map_chunks(edges, m, 100_000)
     indptr = np.zeros(m + 1, dtype=np.int64)
@@ -167,8 +183,29 @@ def connected_components_within(labels, index, distance, radius):
     del parts  # (the chunks' copies of the columns)
     if indptr[-1] < np.iinfo(np.int32).max:
         indptr = indptr.astype(np.int32)
-    graph = sparse.csr_matrix((np.ones(len(cols)), cols, indptr), shape=(m, m))
-    _, sub = csgraph.connected_components(graph, directed=False)
+    graph = sparse.csr_matrix((np.ones(len(cols), dtype=np.int8), cols, indptr), shape=(m, m))
+    n_first, sub = csgraph.connected_components(graph, directed=False)
+    del graph, cols, indptr
+    if index.shape[1] > k1:
+        def links(sl):
+            # the farther neighbours' edges that join two first-pass components
+            keep, nbr = kept(sl, slice(k1, None))
+            a = np.broadcast_to(sub[sl][:, None], keep.shape)
+            b = sub[np.where(keep, nbr, 0)]
+            keep &= a != b
+            return a[keep], b[keep]
+
+        parts = map_chunks(links, m, 100_000)
+        a = np.concatenate([p[0] for p in parts])
+        b = np.concatenate([p[1] for p in parts])
+        del parts
+        if len(a):
+            key = np.unique(np.minimum(a, b).astype(np.int64) * n_first + np.maximum(a, b))
+            joins = sparse.csr_matrix((np.ones(len(key), dtype=np.int8), (key // n_first, key % n_first)),
+                                      shape=(n_first, n_first))
+            # first-pass components are numbered by their lowest node, so numbering their
+            # unions by the lowest component numbers them by the lowest node too
+            sub = csgraph.connected_components(joins, directed=False)[1][sub]
     if not few:
         comp[:] = sub
         comp[~valid] = -1
