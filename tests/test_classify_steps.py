@@ -739,10 +739,12 @@ def test_ground_variance_in_chunks_is_the_variance_of_the_whole_query():
     assert variance.max() > 10 * np.median(variance)  # the curb-like step stands out
 
 
+@pytest.mark.parametrize("first_k", [3, 12])
 @pytest.mark.parametrize("share", [0.02, 0.3, 0.9])
-def test_components_within_few_or_many_labelled_points_are_the_whole_graphs(share):
-    """connected_components_within works on the labelled points only when they are few:
-    same components, same numbering as scipy's on the whole graph."""
+def test_components_within_few_or_many_labelled_points_are_the_whole_graphs(share, first_k):
+    """connected_components_within works on the labelled points only when they are few,
+    and in two passes (the first_k nearest, then the links the others add): same
+    components, same numbering as scipy's on the whole graph."""
     from scipy import sparse
     from scipy.sparse import csgraph
 
@@ -757,8 +759,11 @@ def test_components_within_few_or_many_labelled_points_are_the_whole_graphs(shar
     graph = sparse.csr_matrix((np.ones(len(rows)), (rows, nb.index[keep])), shape=(len(xyz), len(xyz)))
     expected = csgraph.connected_components(graph, directed=False)[1]
     expected[labels < 0] = -1
-    comp = seg.connected_components_within(labels, nb.index, nb.distance, radius)
+    comp = seg.connected_components_within(labels, nb.index, nb.distance, radius, first_k=first_k)
     assert len(np.unique(comp[comp >= 0])) > 10
+    if first_k < nb.k and share > 0.1:  # the second pass had links to add: the first alone is not the answer
+        alone = seg.connected_components_within(labels, nb.index[:, :first_k], nb.distance[:, :first_k], radius)
+        assert len(np.unique(alone[alone >= 0])) > len(np.unique(comp[comp >= 0]))
     np.testing.assert_array_equal(comp, expected)
 
 
@@ -1395,3 +1400,4 @@ def test_stair_corners_pool_the_scatter_per_stair():
     # pooled over the whole cloud instead, the noisy flight's scatter moves the first's answer
     whole = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK,))
     assert (whole[:len(a_xyz)] != alone).sum() > 5, (whole[:len(a_xyz)] != alone).sum()
+
