@@ -1401,3 +1401,50 @@ def test_stair_corners_pool_the_scatter_per_stair():
     whole = refine_stair_corners(xyz, cls, C.TREAD, C.RISER, floor_codes=(C.SIDEWALK,))
     assert (whole[:len(a_xyz)] != alone).sum() > 5, (whole[:len(a_xyz)] != alone).sum()
 
+
+def test_small_pages_turns_numpys_huge_page_request_off_only_while_running(monkeypatch):
+    """core.parallel.small_pages: numpy's switch is off inside (nested blocks and threads
+    counted), back to what it was after, and left alone when the user set the variable."""
+    import threading
+
+    from urban_ground.core import parallel
+
+    switch = parallel._madvise_switch()
+    if switch is None:
+        pytest.skip("this numpy has no huge page switch")
+    monkeypatch.delenv("NUMPY_MADVISE_HUGEPAGE", raising=False)
+
+    def state():
+        before = switch(True)
+        switch(before)
+        return bool(before)
+
+    original = switch(True)
+    try:
+        seen = []
+        with parallel.small_pages():
+            seen.append(state())
+            with parallel.small_pages():
+                seen.append(state())
+            seen.append(state())  # the inner block's end does not turn it back on
+            inside = threading.Event()
+            leave = threading.Event()
+
+            def other():
+                with parallel.small_pages():
+                    inside.set()
+                    leave.wait(5)
+
+            t = threading.Thread(target=other)
+            t.start()
+            inside.wait(5)
+        seen.append(state())  # another thread's block still runs
+        leave.set()
+        t.join()
+        assert seen == [False, False, False, False]
+        assert state() is True
+        monkeypatch.setenv("NUMPY_MADVISE_HUGEPAGE", "1")
+        with parallel.small_pages():
+            assert state() is True
+    finally:
+        switch(original)
