@@ -1,5 +1,4 @@
 """Coplanar refinement (Alg. 4) and road-sidewalk refinement (Alg. 5), paper 3.1.4-3.1.5."""
-import itertools
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -97,21 +96,24 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
     station = np.concatenate([[0.0], np.cumsum(seglen)])
     at = np.unique(np.concatenate([np.arange(0.0, station[-1], step_m), [station[-1]]]))
     t = np.column_stack([np.interp(at, station, trajectory[:, i]) for i in range(3)])
-    # only the points near the trajectory can be hits: a tree of the few samples finds them
-    # (a superset: the bound is a little larger than the radius), and the ball query runs
-    # on a tree of those instead of one of every candidate point
-    near, _ = cKDTree(t[:, :2]).query(xyz[pts, :2], k=1, distance_upper_bound=radius_m * (1 + 1e-6) + 1e-9,
-                                      workers=-1)
-    pts = pts[np.isfinite(near)]
-    if len(pts) == 0:
+    # every (sample, point) pair closer than the radius, from one vectorised query of the
+    # samples' small tree (the per-sample ball lists were 1 s of Python on 1.5 M points);
+    # a point near a trajectory that passes twice has more samples in reach: the query
+    # widens until the last neighbour asked for is out of reach
+    tree = cKDTree(t[:, :2])
+    q = xyz[pts, :2]
+    reach = min(len(t), int(np.ceil(2 * radius_m / step_m)) + 3)
+    while True:
+        d, s = tree.query(q, k=reach, distance_upper_bound=radius_m * (1 + 1e-6) + 1e-9, workers=-1)
+        d, s = d.reshape(len(q), -1), s.reshape(len(q), -1)
+        if reach >= len(t) or not np.isfinite(d[:, -1]).any():
+            break
+        reach = min(len(t), 2 * reach)
+    inside = d <= radius_m  # the ball's bound, as query_ball_point
+    if not inside.any():
         return np.zeros(0, dtype=np.int32)
-    tree = cKDTree(xyz[pts, :2])
-    hits = tree.query_ball_point(t[:, :2], r=radius_m, workers=-1)
-    sizes = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
-    if sizes.sum() == 0:
-        return np.zeros(0, dtype=np.int32)
-    h = pts[np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64, count=int(sizes.sum()))]
-    pos = np.repeat(np.arange(len(t)), sizes)  # the trajectory sample of each hit
+    h = pts[np.nonzero(inside)[0]]
+    pos = s[inside]  # the trajectory sample of each hit
     z = xyz[h, 2]
     lowest = np.full(len(t), np.inf)
     np.minimum.at(lowest, pos, z)
