@@ -6,7 +6,6 @@ riser-or-curb or high vertical element (by stretch-averaged height); else other.
 import numpy as np
 from scipy import ndimage
 
-from ..geometry import group_median
 from .refine import in_plane_columns
 
 __all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
@@ -137,10 +136,11 @@ def region_areas(xyz, labels, n_regions, pixel_m=0.1, spacing=None):
     if spacing is not None:
         px = np.maximum(pixel_m, spacing[ok])
     # one pixel size per region: the median of its points' sizes
-    med = np.full(n_regions, float(pixel_m))
-    if len(lab):
-        present, region_px = group_median(lab, px, upper=False)
-        med[present] = region_px
+    order = np.argsort(lab, kind="stable")
+    counts = np.bincount(lab, minlength=n_regions)
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    sorted_px = px[order]
+    med = np.array([np.median(sorted_px[s:s + c]) if c else pixel_m for s, c in zip(starts, counts)])
     size = med[lab]
     cell = np.floor(xyz[ok, :2] / size[:, None]).astype(np.int64)
     cell -= cell.min(axis=0)
