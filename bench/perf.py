@@ -13,8 +13,8 @@ that reads the scene and:
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
-  both cores, the query the pipeline starts with): the *floor* no pipeline on these
-  points can beat by much.
+  both cores, in chunks of 100 000 and with small pages, as the query the pipeline starts
+  with): the *floor* no pipeline on these points can beat by much.
 
 Printed and written to JSON (median of --runs per size): seconds per stage, classify and
 extract totals, floor, total / floor, points per second, microseconds per point and how
@@ -67,12 +67,17 @@ if mode == "memory":  # (the layers of a strip-classified city are extracted per
     extract_cloud(cloud, load_standard("iso21542"))
     rec["extract_s"] = time.perf_counter() - t0
 from scipy.spatial import cKDTree
+from urban_ground.core.parallel import small_pages
 xyz = cloud.xyz
-t0 = time.perf_counter()
-tree = cKDTree(xyz, balanced_tree=False, compact_nodes=False)
-for s in range(0, len(xyz), 500_000):
-    tree.query(xyz[s:s + 500_000], k=51, workers=-1)
-rec["floor_s"] = time.perf_counter() - t0
+# the floor under the pipeline's own conditions: small pages and chunks of 100 000 queries
+# (with numpy's huge page request and 500 000 per chunk it took 10 s here, where the
+# pipeline's identical first search took 6.7 s, which flattered the ratio)
+with small_pages():
+    t0 = time.perf_counter()
+    tree = cKDTree(xyz, balanced_tree=False, compact_nodes=False)
+    for s in range(0, len(xyz), 100_000):
+        tree.query(xyz[s:s + 100_000], k=51, workers=-1)
+    rec["floor_s"] = time.perf_counter() - t0
 rec["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps(rec))
 """
