@@ -10,12 +10,11 @@ pipeline runs (see there: on this project's machines that request cost more than
 neighbour search).
 """
 import contextlib
-import functools
 import os
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
-__all__ = ["n_threads", "map_chunks", "small_pages", "with_small_pages"]
+__all__ = ["n_threads", "map_chunks", "small_pages"]
 
 
 def n_threads():
@@ -71,10 +70,11 @@ def small_pages():
     4 MB or more. The pipeline makes thousands of such temporaries (chunks of 100 000
     points x 50 neighbours), and where the kernel's THP ``defrag`` setting is ``madvise``
     (Debian's default) each one's first touch may compact memory and zero 2 MB pages.
-    Measured on street 3 (1.5 M points, 2-core VM): 55 s with the request, 41 s without,
-    system time 24 -> 11 s (``bench/pages.py``). The switch is process-wide, so it is
-    only off while some pipeline call is running (nesting and threads counted), and a
-    user's own ``NUMPY_MADVISE_HUGEPAGE`` is left alone.
+    Measured by ``bench/pages.py`` on a 1.56 M-point street (2-core VM): 66.0 s with the
+    request, 45.3 s without, system time 28.1 -> 9.5 s. The switch is process-wide, so it
+    is only off while some pipeline call is running (nesting and threads counted), and a
+    user's own ``NUMPY_MADVISE_HUGEPAGE`` is left alone. Also a decorator
+    (``@small_pages()``, contextlib's), for the pipeline's entry points.
     """
     global _pages_users, _pages_before
     switch = None if "NUMPY_MADVISE_HUGEPAGE" in os.environ else _madvise_switch()
@@ -92,12 +92,3 @@ def small_pages():
             _pages_users -= 1
             if _pages_users == 0:
                 switch(_pages_before)
-
-
-def with_small_pages(func):
-    """Decorator: *func* runs inside :func:`small_pages`."""
-    @functools.wraps(func)
-    def wrapper(*args, **kwargs):
-        with small_pages():
-            return func(*args, **kwargs)
-    return wrapper
