@@ -8,6 +8,8 @@ import dataclasses
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..parallel import n_threads
+
 __all__ = ["Neighbourhood", "knn", "pca_normals", "sym3_smallest_eigen"]
 
 
@@ -31,7 +33,7 @@ class Neighbourhood:
         return self.index.shape[1]
 
 
-def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
+def knn(xyz, k, tree=None, chunk=20_000, progress=None, keep=None):
     """k nearest neighbours of every point of *xyz* (N, 3); O(N k log N).
 
     Parameters
@@ -41,7 +43,10 @@ def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
     tree : cKDTree, optional
         A tree already built on *xyz*.
     chunk : int
-        Points queried per call (bounds memory of the temporary float64 distances).
+        Points queried per call. It bounds the memory of scipy's int64/float64 answer;
+        small enough (20 000 x 51 x 16 B = 16 MB) that the allocator reuses one block
+        instead of mapping fresh pages for every call: 100 000 per call cost 0.9 s of
+        system time (page faults) in the k = 100 search of a 1.5 M street, 20 000 none.
     progress : callable(float), optional
     keep : int, optional
         Store only the nearest *keep* of the *k* neighbours. With it, returns
@@ -66,7 +71,10 @@ def knn(xyz, k, tree=None, chunk=100_000, progress=None, keep=None):
         distance[start:start + chunk] = d[:, 1:stored + 1]
         if keep is not None:
             rows = np.arange(start, min(start + chunk, n))
-            residual[start:start + chunk] = _pca(x32, i[:, 1:].astype(np.int32), 20_000, None, rows, False)[1]
+            # scipy's int64 indices as they are (a cast to int32 was a copy of the block),
+            # in one piece per thread
+            per_thread = -(-len(rows) // n_threads())
+            residual[start:start + chunk] = _pca(x32, i[:, 1:], per_thread, None, rows, False)[1]
         if progress:
             progress(min(1.0, (start + chunk) / n))
     nb = Neighbourhood(tree=tree, index=index, distance=distance)
