@@ -114,6 +114,28 @@ def test_segmentation_split_and_merge():
     assert unguarded[0] == unguarded[-1]
 
 
+def test_contact_offsets_of_pairs_that_may_merge_only_are_the_same_offsets():
+    """With the merge's normal threshold, contact_offsets leaves out the pairs whose normals
+    differ (a wall on a floor), keeps every other pair's median as it was, and the merge
+    comes out the same."""
+    floor = grid(0, 4, 0, 1, 0.05)
+    upper = grid(0, 4, 1.0, 1.3, 0.05, z=lambda x, y: 0 * x + 0.16)
+    back = wall(0, 4, 1.3, 0.16, 1.5, 0.05)
+    xyz = np.concatenate([floor, upper, back])
+    labels = np.concatenate([np.where(floor[:, 0] < 2, 0, 1), np.full(len(upper), 2),
+                             np.where(back[:, 0] < 1.5, 3, 4)]).astype(np.int32)
+    nb = knn(xyz, 30)
+    cen, nrm, _, _ = seg.region_planes(xyz, labels)
+    pairs, offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, 0.3, cen, nrm)
+    some, some_offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, 0.3, cen, nrm, 0.2)
+    similar = np.abs(np.einsum("ij,ij->i", nrm[pairs[:, 0]], nrm[pairs[:, 1]])) >= np.cos(0.2)
+    assert (~similar).any() and similar.sum() >= 2  # the wall meets the upper tread; 0-1 and 3-4 are one plane
+    np.testing.assert_array_equal(some, pairs[similar])
+    np.testing.assert_array_equal(some_offsets, offsets[similar])
+    np.testing.assert_array_equal(seg.merge_regions(labels, some, nrm, 0.2, some_offsets, 0.05),
+                                  seg.merge_regions(labels, pairs, nrm, 0.2, offsets, 0.05))
+
+
 def test_coplanar_refinement_cuts_a_riser_out_of_a_wall():
     left = wall(0, 2, 0.0, 0, 3, 0.04)
     right = wall(3, 5, 0.0, 0, 3, 0.04)

@@ -190,7 +190,8 @@ def _classify_ordered(xyz, trajectory_xyz, params, progress, source="The cloud")
     st.start("merge")
     adj_cap = params.adjacency_max_distance_m
     centroid_r, normal_r, _, _ = seg.region_planes(xyz, labels)
-    pairs, offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, adj_cap, centroid_r, normal_r)
+    pairs, offsets = seg.contact_offsets(xyz, labels, nb.index, nb.distance, adj_cap, centroid_r, normal_r,
+                                         params.merge_normal_threshold_rad)
     labels = seg.merge_regions(labels, pairs, normal_r, params.merge_normal_threshold_rad, offsets,
                                params.merge_max_offset_m)
 

@@ -297,18 +297,27 @@ def region_planes(xyz, labels, n_regions=None):
     return centroid, normal, evals, count
 
 
-def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, normal):
+def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, normal, normal_threshold_rad=None):
     """Median distance, at their contact, of each adjacent region's points to the other's plane.
 
     For every k-nearest-neighbour link from a point of region A to a point of region B,
     the distance of the B point to A's plane (and vice versa); the median per pair.
     Two pieces of one surface give ~0; two treads a riser apart give the riser height.
 
+    With *normal_threshold_rad*, only the pairs whose normals are within that angle (the
+    pairs :func:`merge_regions` may merge): a wall and the ground beside it are
+    adjacent, but their offset is never asked for. O(L log L) for L links.
+
     Returns
     -------
     pairs : ndarray (E, 2), offsets : ndarray (E,)
     """
     _, cols, a, b = _cross_links(labels, index, distance, max_distance_m)
+    if normal_threshold_rad is not None and len(a):
+        # the pair's test, link by link: a pair keeps all of its links or none
+        cosang = np.abs(np.einsum("ij,ij->i", normal[a], normal[b]))
+        similar = cosang >= np.cos(normal_threshold_rad)
+        cols, a, b = cols[similar], a[similar], b[similar]
     if len(a) == 0:
         return np.zeros((0, 2), dtype=np.int32), np.zeros(0)
     off = np.abs(np.einsum("ij,ij->i", xyz[cols] - centroid[a], normal[a]))
