@@ -13,7 +13,7 @@ that reads the scene and:
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
-  both cores, in chunks of 100 000 and with small pages, as the query the pipeline starts
+  both cores, in knn's chunks of queries and with small pages, as the query the pipeline starts
   with): the *floor* no pipeline on these points can beat by much.
 
 Printed and written to JSON (median of --runs per size): seconds per stage, classify and
@@ -66,17 +66,20 @@ if mode == "memory":  # (the layers of a strip-classified city are extracted per
     t0 = time.perf_counter()
     extract_cloud(cloud, load_standard("iso21542"))
     rec["extract_s"] = time.perf_counter() - t0
+import inspect
 from scipy.spatial import cKDTree
+from urban_ground.core.classify.normals import knn
 from urban_ground.core.parallel import small_pages
 xyz = cloud.xyz
-# the floor under the pipeline's own conditions: small pages and chunks of 100 000 queries
+# the floor under the pipeline's own conditions: small pages and knn's chunk of queries
 # (with numpy's huge page request and 500 000 per chunk it took 10 s here, where the
 # pipeline's identical first search took 6.7 s, which flattered the ratio)
+chunk = inspect.signature(knn).parameters["chunk"].default
 with small_pages():
     t0 = time.perf_counter()
     tree = cKDTree(xyz, balanced_tree=False, compact_nodes=False)
-    for s in range(0, len(xyz), 100_000):
-        tree.query(xyz[s:s + 100_000], k=51, workers=-1)
+    for s in range(0, len(xyz), chunk):
+        tree.query(xyz[s:s + chunk], k=51, workers=-1)
     rec["floor_s"] = time.perf_counter() - t0
 rec["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps(rec))
