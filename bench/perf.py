@@ -13,7 +13,7 @@ that reads the scene and:
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
-  both cores, in knn's chunks of queries and with small pages, as the query the pipeline starts
+  both cores, in knn's chunks of queries and with the pipeline's memory settings, as the query the pipeline starts
   with): the *floor* no pipeline on these points can beat by much.
 
 Printed and written to JSON (median of --runs per size): seconds per stage, classify and
@@ -69,13 +69,14 @@ if mode == "memory":  # (the layers of a strip-classified city are extracted per
 import inspect
 from scipy.spatial import cKDTree
 from urban_ground.core.classify.normals import knn
-from urban_ground.core.parallel import small_pages
+from urban_ground.core.parallel import pipeline_memory
 xyz = cloud.xyz
-# the floor under the pipeline's own conditions: small pages and knn's chunk of queries
+# the floor under the pipeline's own conditions (core.parallel.pipeline_memory: small
+# pages, freed memory reused) and knn's chunk of queries
 # (with numpy's huge page request and 500 000 per chunk it took 10 s here, where the
 # pipeline's identical first search took 6.7 s, which flattered the ratio)
 chunk = inspect.signature(knn).parameters["chunk"].default
-with small_pages():
+with pipeline_memory():
     t0 = time.perf_counter()
     tree = cKDTree(xyz, balanced_tree=False, compact_nodes=False)
     for s in range(0, len(xyz), chunk):

@@ -7,14 +7,17 @@ running one tile per core sets it to 1 so that the machine is not oversubscribed
 
 :func:`small_pages` keeps numpy from asking for transparent huge pages while the
 pipeline runs (see there: on this project's machines that request cost more than a
-neighbour search).
+neighbour search), and :func:`reused_heap` keeps glibc from unmapping large freed arrays
+(each next one was faulted in again); :func:`pipeline_memory` is both.
 """
 import contextlib
+import ctypes
 import os
+import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
-__all__ = ["n_threads", "map_chunks", "small_pages"]
+__all__ = ["n_threads", "map_chunks", "small_pages", "reused_heap", "pipeline_memory"]
 
 
 def n_threads():
@@ -44,9 +47,29 @@ def map_chunks(func, n, chunk, threads=None):
         return list(pool.map(lambda s: func(slice(s, min(s + chunk, n))), starts))
 
 
-_pages_lock = threading.Lock()
-_pages_users = 0
-_pages_before = None
+class _HeldSetting:
+    """A process-wide setting changed while any pipeline call runs: counted across nested
+    calls and threads, and put back when the last of them ends."""
+
+    def __init__(self, apply, restore):
+        self._apply, self._restore = apply, restore  # apply() -> token; restore(token)
+        self._lock = threading.Lock()
+        self._users = 0
+        self._token = None
+
+    @contextlib.contextmanager
+    def held(self):
+        with self._lock:
+            if self._users == 0:
+                self._token = self._apply()
+            self._users += 1
+        try:
+            yield
+        finally:
+            with self._lock:
+                self._users -= 1
+                if self._users == 0:
+                    self._restore(self._token)
 
 
 def _madvise_switch():
@@ -62,6 +85,10 @@ def _madvise_switch():
     return None
 
 
+_madvise = _madvise_switch()
+_pages = None if _madvise is None else _HeldSetting(lambda: _madvise(False), _madvise)
+
+
 @contextlib.contextmanager
 def small_pages():
     """Run the block with numpy's transparent huge page request off (ordinary 4 kB pages).
@@ -74,21 +101,77 @@ def small_pages():
     request, 45.3 s without, system time 28.1 -> 9.5 s. The switch is process-wide, so it
     is only off while some pipeline call is running (nesting and threads counted), and a
     user's own ``NUMPY_MADVISE_HUGEPAGE`` is left alone. Also a decorator
-    (``@small_pages()``, contextlib's), for the pipeline's entry points.
+    (``@small_pages()``, contextlib's).
     """
-    global _pages_users, _pages_before
-    switch = None if "NUMPY_MADVISE_HUGEPAGE" in os.environ else _madvise_switch()
-    if switch is None:
+    if _pages is None or "NUMPY_MADVISE_HUGEPAGE" in os.environ:
         yield
         return
-    with _pages_lock:
-        if _pages_users == 0:
-            _pages_before = switch(False)
-        _pages_users += 1
-    try:
+    with _pages.held():
         yield
-    finally:
-        with _pages_lock:
-            _pages_users -= 1
-            if _pages_users == 0:
-                switch(_pages_before)
+
+
+# glibc's mallopt parameters (malloc.h) and its defaults (mallopt(3))
+_M_TRIM_THRESHOLD, _M_MMAP_MAX = -1, -4
+_DEFAULT_TRIM_THRESHOLD, _DEFAULT_MMAP_MAX = 128 * 1024, 65536
+#: the user's own malloc settings, which reused_heap leaves alone
+_MALLOC_ENV = ("MALLOC_MMAP_MAX_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TOP_PAD_")
+
+
+def _glibc():
+    """glibc (with mallopt and malloc_trim) through ctypes, or None (another C library)."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        return libc if hasattr(libc, "mallopt") and hasattr(libc, "malloc_trim") else None
+    except OSError:
+        return None
+
+
+def _heap_on():
+    _libc.mallopt(_M_MMAP_MAX, 0)
+    _libc.mallopt(_M_TRIM_THRESHOLD, 1 << 30)
+
+
+def _heap_off(_token):
+    _libc.mallopt(_M_MMAP_MAX, _DEFAULT_MMAP_MAX)
+    _libc.mallopt(_M_TRIM_THRESHOLD, _DEFAULT_TRIM_THRESHOLD)
+    _libc.malloc_trim(0)  # what the run freed goes back to the system
+
+
+_libc = _glibc()
+_heap = None if _libc is None else _HeldSetting(_heap_on, _heap_off)
+
+
+@contextlib.contextmanager
+def reused_heap():
+    """Run the block with glibc's malloc keeping freed memory for the next array.
+
+    glibc serves every allocation above its mmap threshold (at most 32 MB) with a fresh
+    mapping and unmaps it when freed, so the next array of that size is zeroed and
+    faulted in again, 4 kB at a time. From about 4 M points the pipeline's (N,) float64
+    temporaries pass 32 MB: on a 5.1 M-point street the run took 6.4 M page faults and
+    48.5 s of system time (135.6 s in all). Here large arrays come from the heap instead
+    and freed memory stays in it (``mallopt(M_MMAP_MAX, 0)``, a 1 GB trim threshold):
+    1.1 M faults, 26.1 s system, 121.7 s; on a 1.5 M street system time 5.4 -> 3.0 s and
+    3-4 s less in all, for 300 MB more peak RSS. When the last pipeline call ends,
+    glibc's default limits are set again and the free memory is returned
+    (``malloc_trim``); glibc then keeps those limits fixed instead of adapting them. Left
+    alone where the user set ``MALLOC_MMAP_MAX_``, ``MALLOC_TRIM_THRESHOLD_``,
+    ``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TOP_PAD_`` or a ``glibc.malloc`` tunable, and on
+    other C libraries.
+    """
+    if (_heap is None or any(v in os.environ for v in _MALLOC_ENV)
+            or "glibc.malloc" in os.environ.get("GLIBC_TUNABLES", "")):
+        yield
+        return
+    with _heap.held():
+        yield
+
+
+@contextlib.contextmanager
+def pipeline_memory():
+    """:func:`small_pages` and :func:`reused_heap` together: the decorator of the
+    pipeline's entry points (``@pipeline_memory()``)."""
+    with small_pages(), reused_heap():
+        yield

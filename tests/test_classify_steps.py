@@ -1,4 +1,6 @@
 """Each step of the classifier on small constructed clouds with a known answer."""
+import os
+
 import numpy as np
 import pytest
 
@@ -1470,6 +1472,40 @@ def test_small_pages_turns_numpys_huge_page_request_off_only_while_running(monke
             assert state() is True
     finally:
         switch(original)
+
+
+def _in_heap(address):
+    """Whether *address* lies in the main heap ([heap] of /proc/self/maps)."""
+    with open("/proc/self/maps") as fh:
+        for line in fh:
+            if line.rstrip().endswith("[heap]"):
+                lo, hi = (int(v, 16) for v in line.split()[0].split("-"))
+                if lo <= address < hi:
+                    return True
+    return False
+
+
+def test_reused_heap_serves_large_arrays_from_the_heap_only_while_running(monkeypatch):
+    """core.parallel.reused_heap: inside (nested blocks counted) a 48 MB array comes from
+    glibc's heap, where freed memory is reused; after the last block it is a fresh mapping
+    again, as glibc does by default above its mmap threshold; a user's MALLOC_ setting
+    leaves glibc alone."""
+    from urban_ground.core import parallel
+
+    if parallel._libc is None or not os.path.exists("/proc/self/maps"):
+        pytest.skip("not glibc on Linux")
+    for name in parallel._MALLOC_ENV + ("GLIBC_TUNABLES",):
+        monkeypatch.delenv(name, raising=False)
+    size = 6_000_000  # float64: 48 MB, above glibc's largest mmap threshold (32 MB)
+    assert not _in_heap(np.empty(size).ctypes.data)
+    with parallel.reused_heap():
+        with parallel.reused_heap():
+            assert _in_heap(np.empty(size).ctypes.data)
+        assert _in_heap(np.empty(size).ctypes.data)  # the inner block's end changes nothing
+    assert not _in_heap(np.empty(size).ctypes.data)
+    monkeypatch.setenv("MALLOC_MMAP_MAX_", "65536")
+    with parallel.reused_heap():
+        assert not _in_heap(np.empty(size).ctypes.data)
 
 
 def test_regions_under_trajectory_are_those_of_a_brute_force_search():

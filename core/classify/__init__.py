@@ -20,7 +20,7 @@ import numpy as np
 
 from .. import classes as C
 from ..errors import InputError
-from ..parallel import small_pages
+from ..parallel import pipeline_memory
 from .params import PARAM_DOCS, ClassifierParams, load_params
 
 __all__ = ["ClassifierParams", "load_params", "PARAM_DOCS", "ClassificationResult", "classify_points", "classify_cloud",
@@ -113,7 +113,7 @@ def _check_cloud(xyz, source="The cloud"):
                          f"plane); a street scan needs ground to classify.")
 
 
-@small_pages()
+@pipeline_memory()
 def classify_points(xyz, trajectory_xyz=None, params=None, progress=None, source="The cloud"):
     """Classify a street cloud.
 

@@ -11,7 +11,7 @@ import numpy as np
 import shapely
 
 from ..errors import InputError
-from ..parallel import small_pages
+from ..parallel import pipeline_memory
 from .schema import CODED_VALUES, LAYERS, layer_fields
 from .standards import STANDARD_IDS, load_standard
 
@@ -24,7 +24,7 @@ log = logging.getLogger(__name__)
 FEATURE_STAGES = {"curbs": 0.25, "stairs": 0.15, "sidewalks": 0.35, "ramps": 0.1, "roads": 0.1, "barriers": 0.05}
 
 
-@small_pages()
+@pipeline_memory()
 def extract_features(xyz, classification, standard="iso21542", progress=None):
     """All accessibility layers of a classified cloud, in its local frame.
 
