@@ -1474,8 +1474,13 @@ def test_small_pages_turns_numpys_huge_page_request_off_only_while_running(monke
         switch(original)
 
 
-def _in_heap(address):
-    """Whether *address* lies in the main heap ([heap] of /proc/self/maps)."""
+_HEAP_CHILD = r"""
+import json, os, sys
+import numpy as np
+from urban_ground.core import parallel
+
+
+def in_heap(address):
     with open("/proc/self/maps") as fh:
         for line in fh:
             if line.rstrip().endswith("[heap]"):
@@ -1485,27 +1490,52 @@ def _in_heap(address):
     return False
 
 
-def test_reused_heap_serves_large_arrays_from_the_heap_only_while_running(monkeypatch):
-    """core.parallel.reused_heap: inside (nested blocks counted) a 48 MB array comes from
-    glibc's heap, where freed memory is reused; after the last block it is a fresh mapping
-    again, as glibc does by default above its mmap threshold; a user's MALLOC_ setting
-    leaves glibc alone."""
-    from urban_ground.core import parallel
+def rss_mb():
+    with open("/proc/self/status") as fh:
+        return next(int(line.split()[1]) for line in fh if line.startswith("VmRSS")) / 1024
 
-    if parallel._libc is None or not os.path.exists("/proc/self/maps"):
-        pytest.skip("not glibc on Linux")
-    for name in parallel._MALLOC_ENV + ("GLIBC_TUNABLES",):
-        monkeypatch.delenv(name, raising=False)
-    size = 6_000_000  # float64: 48 MB, above glibc's largest mmap threshold (32 MB)
-    assert not _in_heap(np.empty(size).ctypes.data)
+
+size = 6_000_000  # float64: 48 MB, above glibc's largest mmap threshold (32 MB)
+out = {"glibc": parallel._libc is not None, "before": in_heap(np.empty(size).ctypes.data), "rss_before": rss_mb()}
+with parallel.reused_heap():
     with parallel.reused_heap():
-        with parallel.reused_heap():
-            assert _in_heap(np.empty(size).ctypes.data)
-        assert _in_heap(np.empty(size).ctypes.data)  # the inner block's end changes nothing
-    assert not _in_heap(np.empty(size).ctypes.data)
-    monkeypatch.setenv("MALLOC_MMAP_MAX_", "65536")
-    with parallel.reused_heap():
-        assert not _in_heap(np.empty(size).ctypes.data)
+        out["nested"] = in_heap(np.empty(size).ctypes.data)
+    big = np.ones(40_000_000)  # 320 MB, touched
+    out["inside"] = in_heap(big.ctypes.data)
+    out["rss_inside"] = rss_mb()
+    del big
+out["rss_after"] = rss_mb()
+print(json.dumps(out))
+"""
+
+
+def _heap_child(**env):
+    import json
+    import subprocess
+    import sys
+
+    clean = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_") and k != "GLIBC_TUNABLES"}
+    clean.update(env, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+    run = subprocess.run([sys.executable, "-c", _HEAP_CHILD], env=clean, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    return json.loads(run.stdout.strip().splitlines()[-1])
+
+
+def test_reused_heap_serves_large_arrays_from_the_heap_only_while_running():
+    """core.parallel.reused_heap, in a fresh interpreter: a 48 MB array is a fresh mapping
+    before (glibc's default above its mmap threshold) and comes from the heap inside
+    (nested blocks counted), and what the block freed goes back to the system after it;
+    a user's MALLOC_ setting leaves glibc alone."""
+    if not os.path.exists("/proc/self/maps"):
+        pytest.skip("no /proc")
+    out = _heap_child()
+    if not out["glibc"]:
+        pytest.skip("not glibc")
+    assert not out["before"] and out["nested"] and out["inside"]
+    assert out["rss_inside"] > out["rss_before"] + 250
+    assert out["rss_after"] < out["rss_before"] + 60, out  # malloc_trim gave the 320 MB back
+    mine = _heap_child(MALLOC_MMAP_MAX_="65536")
+    assert not mine["before"] and not mine["nested"] and not mine["inside"]
 
 
 def test_regions_under_trajectory_are_those_of_a_brute_force_search():
