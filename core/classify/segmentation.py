@@ -314,9 +314,8 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
     """
     _, cols, a, b = _cross_links(labels, index, distance, max_distance_m)
     if normal_threshold_rad is not None and len(a):
-        # the pair's test, link by link: a pair keeps all of its links or none
-        cosang = np.abs(np.einsum("ij,ij->i", normal[a], normal[b]))
-        similar = cosang >= np.cos(normal_threshold_rad)
+        # merge_regions' own test, link by link: a pair keeps all of its links or none
+        similar = _normals_within(normal[a], normal[b], normal_threshold_rad)
         cols, a, b = cols[similar], a[similar], b[similar]
     if len(a) == 0:
         return np.zeros((0, 2), dtype=np.int32), np.zeros(0)
@@ -325,6 +324,12 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
     m = int(labels.max()) + 1
     uniq, med = group_median(lo.astype(np.int64) * m + hi, off)
     return np.column_stack([uniq // m, uniq % m]).astype(np.int32), med
+
+
+def _normals_within(normal_a, normal_b, threshold_rad):
+    """Whether the unit normals of each row (M, 3) are within *threshold_rad* (either
+    orientation): the merge's test, shared with contact_offsets' filter. O(M)."""
+    return np.abs(np.einsum("ij,ij->i", normal_a, normal_b)) >= np.cos(threshold_rad)
 
 
 def merge_regions(labels, pairs, normals, normal_threshold_rad, offsets=None, max_offset_m=None):
@@ -338,8 +343,7 @@ def merge_regions(labels, pairs, normals, normal_threshold_rad, offsets=None, ma
     if r == 0:
         return labels.copy()
     if len(pairs):
-        cosang = np.abs(np.einsum("ij,ij->i", normals[pairs[:, 0]], normals[pairs[:, 1]]))
-        ok = cosang >= np.cos(normal_threshold_rad)
+        ok = _normals_within(normals[pairs[:, 0]], normals[pairs[:, 1]], normal_threshold_rad)
         if offsets is not None and max_offset_m is not None:
             ok &= offsets < max_offset_m
         e = pairs[ok]
