@@ -13,8 +13,8 @@ that reads the scene and:
 * extracts the accessibility layers from the result (``features.extract_cloud``; in-memory
   sizes only);
 * runs one k = 50 neighbour search over the same points (cKDTree built and queried on
-  both cores, in knn's chunks of queries and with the pipeline's memory settings, as the query the pipeline starts
-  with): the *floor* no pipeline on these points can beat by much.
+  both cores, in knn's chunks of queries and with the pipeline's memory settings, as the
+  query the pipeline starts with): the *floor* no pipeline on these points can beat by much.
 
 Printed and written to JSON (median of --runs per size): seconds per stage, classify and
 extract totals, floor, total / floor, points per second, microseconds per point and how

@@ -153,8 +153,10 @@ def reused_heap():
     temporaries pass 32 MB: on a 5.1 M-point street the run took 6.4 M page faults and
     48.5 s of system time (135.6 s in all). Here large arrays come from the heap instead
     and freed memory stays in it (``mallopt(M_MMAP_MAX, 0)``, a 1 GB trim threshold):
-    1.1 M faults, 26.1 s system, 121.7 s; on a 1.5 M street system time 5.4 -> 3.0 s and
-    3-4 s less in all, for 300 MB more peak RSS. When the last pipeline call ends,
+    1.6 M faults and 30.9 s of system time on that street (a loaded host minute, so its
+    143 s in all say little); on a 1.5 M street, interleaved, system time 5.1-5.5 ->
+    3.1 s for 50 MB more peak RSS, and bench/perf.py's 5 M row went 161.9 -> 139.1 s
+    (per-point cost 1.58 -> 1.25 times that at 1.6 M). When the last pipeline call ends,
     glibc's default limits are set again and the free memory is returned
     (``malloc_trim``); glibc then keeps those limits fixed instead of adapting them. Left
     alone where the user set ``MALLOC_MMAP_MAX_``, ``MALLOC_TRIM_THRESHOLD_``,

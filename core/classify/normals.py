@@ -43,10 +43,12 @@ def knn(xyz, k, tree=None, chunk=20_000, progress=None, keep=None):
     tree : cKDTree, optional
         A tree already built on *xyz*.
     chunk : int
-        Points queried per call. It bounds the memory of scipy's int64/float64 answer;
-        small enough (20 000 x 51 x 16 B = 16 MB) that the allocator reuses one block
-        instead of mapping fresh pages for every call: 100 000 per call cost 0.9 s of
-        system time (page faults) in the k = 100 search of a 1.5 M street, 20 000 none.
+        Points queried per call. It bounds the memory of scipy's int64 and float64
+        answers (8 MB each at k = 50, 16 MB at k = 100), small enough for glibc to reuse
+        the freed block instead of mapping and faulting in fresh pages on every call.
+        The k = 100 search of a 1.5 M street alone: 0.9 s of system time at 100 000 per
+        call, 0.06 s at 10 000; the whole classification of it with 20 000: system
+        6.0-6.5 -> 4.3 s (without ``core.parallel.reused_heap``, which also avoids it).
     progress : callable(float), optional
     keep : int, optional
         Store only the nearest *keep* of the *k* neighbours. With it, returns
@@ -64,6 +66,7 @@ def knn(xyz, k, tree=None, chunk=20_000, progress=None, keep=None):
     distance = np.empty((n, stored), dtype=np.float32)
     residual = np.empty(n, dtype=np.float32) if keep is not None else None
     x32 = _centred_f32(xyz) if keep is not None else None
+    threads = n_threads()
     for start in range(0, n, chunk):
         d, i = tree.query(xyz[start:start + chunk], k=k + 1, workers=-1)
         # the first neighbour is the point itself (or a duplicate at distance 0)
@@ -73,7 +76,7 @@ def knn(xyz, k, tree=None, chunk=20_000, progress=None, keep=None):
             rows = np.arange(start, min(start + chunk, n))
             # scipy's int64 indices as they are (a cast to int32 was a copy of the block),
             # in one piece per thread
-            per_thread = -(-len(rows) // n_threads())
+            per_thread = -(-len(rows) // threads)
             residual[start:start + chunk] = _pca(x32, i[:, 1:], per_thread, None, rows, False)[1]
         if progress:
             progress(min(1.0, (start + chunk) / n))
