@@ -144,9 +144,11 @@ def main():
     ref = next((r for r in rows if abs(r["size_m_points"] - 1.6) < 1e-9), rows[0])
     for r in rows:
         r["cost_growth_vs_ref"] = r["us_per_point"] / ref["us_per_point"]
-    # the paper: 268-716 s per dataset of 1.4-1.6 M points (Matlab, i7 3.4 GHz). Its fastest
-    # per-point rate, taken as favourably to it as its figures allow: 268 s for 1.6 M points
-    paper_fastest_us = 1e6 * 268.0 / 1.6e6
+    # the paper's four datasets (Sec. 4.1 and 4.2; Matlab on an i7 at 3.4 GHz): 1.6 M points
+    # in 497 s, 1.5 M in 519 s, 0.85 M in 268 s, 1.4 M in 716 s. Its fastest per-point rate
+    # is dataset 1's, 311 us/point (the 268 s of dataset 3 are for 0.85 M points only)
+    paper_datasets = ((1.6e6, 497.0), (1.5e6, 519.0), (0.85e6, 268.0), (1.4e6, 716.0))
+    paper_fastest_us = min(1e6 * seconds / points for points, seconds in paper_datasets)
     print()
     print(f"{'size':>6} {'points':>10} {'mode':>7} {'classify s':>10} {'extract s':>9} {'floor s':>8} "
           f"{'/floor':>6} {'pts/s':>9} {'us/pt':>6} {'growth':>6} {'RSS MB':>7} {'x paper':>7}")
