@@ -10,7 +10,7 @@ from scipy import ndimage
 
 from ..geometry import group_median
 
-__all__ = ["Grid", "polygonize", "fill_gaps", "parts", "rasterize"]
+__all__ = ["Grid", "polygonize", "dilate_disk", "fill_gaps", "gaussian_filter", "parts", "rasterize"]
 
 
 class Grid:
@@ -109,16 +109,86 @@ def polygonize(mask, grid, simplify=True):
     return geom
 
 
+#: radius (cells) up to which :func:`dilate_disk` builds the disk from its columns; above it
+#: a Euclidean distance transform is as cheap (street 3's 2053 x 1626 sidewalk grid: 40 ms
+#: per dilation at 5 cells and 100 ms at 12, against 200-250 ms for the transform; from
+#: about 20 cells on both take 200 ms)
+_COLUMNS_MAX_RADIUS = 12
+
+
+def dilate_disk(mask, radius_cells):
+    """Cells of *mask* (nx, ny) bool within *radius_cells* of a True cell, centre to centre.
+
+    The same cells as ``ndimage.distance_transform_edt(~mask) <= radius_cells`` (cells
+    beyond the array's edge count as False), with the disk's offsets tested by the same
+    float64 square root, so a radius such as 1.5 / 0.05 = 29.999999999999996 draws the
+    same disk. Small radii are done as the union of the disk's columns: a 1-D maximum
+    filter along axis 1 per column half-height, shifted along axis 0; O(C r) for C cells.
+    Larger ones by the distance transform, O(C).
+    """
+    mask = np.asarray(mask, dtype=bool)
+    if radius_cells > _COLUMNS_MAX_RADIUS:
+        return ndimage.distance_transform_edt(~mask) <= radius_cells
+    if radius_cells < 0:
+        return np.zeros_like(mask)
+    reach = int(np.floor(radius_cells))
+    offset = np.arange(reach + 1)
+    within = np.sqrt((offset[:, None] ** 2 + offset[None, :] ** 2).astype(np.float64)) <= radius_cells
+    half_height = within.sum(axis=1) - 1  # of the disk's column dx cells off its centre
+    nx = mask.shape[0]
+    cells = mask.view(np.uint8)
+    out = np.zeros_like(mask)
+    column = {}
+    for dx, h in enumerate(half_height[:nx]):
+        if h < 0:
+            break  # (the disk's columns only shrink outward)
+        if h not in column:
+            column[h] = ndimage.maximum_filter1d(cells, 2 * int(h) + 1, axis=1, mode="constant", cval=0).view(bool)
+        band = column[h]
+        out[dx:] |= band[:nx - dx]
+        if dx:
+            out[:nx - dx] |= band[dx:]
+    return out
+
+
+def gaussian_filter(image, sigma_cells, truncate=4.0):
+    """``ndimage.gaussian_filter(image, sigma_cells, truncate=truncate)`` of a 2-D float
+    array, bit for bit, on both cores.
+
+    The rows are cut into one block per thread, each filtered with the kernel's reach of
+    rows around it: a row's result only reads rows within that reach, so every block's
+    own rows come out as in one call (scipy's filter is one thread; on street 3's
+    sidewalk grid two calls took 1.4 s of the layers' 9 s).
+    """
+    from ..parallel import map_chunks, n_threads
+
+    image = np.asarray(image, dtype=np.float64)
+    rows = image.shape[0]
+    reach = int(truncate * float(sigma_cells) + 0.5)  # scipy's kernel radius
+    threads = n_threads()
+    block = -(-rows // threads)
+    if threads <= 1 or block <= reach:
+        return ndimage.gaussian_filter(image, sigma_cells, truncate=truncate)
+
+    def part(sl):
+        lo, hi = max(0, sl.start - reach), min(rows, sl.stop + reach)
+        return ndimage.gaussian_filter(image[lo:hi], sigma_cells, truncate=truncate)[sl.start - lo:sl.stop - lo]
+
+    return np.concatenate(map_chunks(part, rows, block, threads))
+
+
 def fill_gaps(mask, radius_cells):
     """Morphological closing of *mask* with a disk of *radius_cells*: bridges gaps up to
-    twice the radius without growing the outline. Done with two Euclidean distance
-    transforms, O(C) whatever the radius."""
+    twice the radius without growing the outline. A dilation and an erosion by
+    :func:`dilate_disk` (the cells of two Euclidean distance transforms thresholded at
+    the radius)."""
     if radius_cells <= 0 or not mask.any():
         return mask
     pad = int(np.ceil(radius_cells)) + 1
     padded = np.pad(mask, pad)
-    grown = ndimage.distance_transform_edt(~padded) <= radius_cells
-    closed = ndimage.distance_transform_edt(grown) > radius_cells
+    grown = dilate_disk(padded, radius_cells)
+    # eroded: no cell outside *grown* within the radius
+    closed = ~dilate_disk(~grown, radius_cells)
     return closed[pad:-pad, pad:-pad] | mask
 
 

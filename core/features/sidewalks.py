@@ -18,7 +18,7 @@ from scipy import ndimage
 
 from .. import classes as C
 from ..geometry import grid_levels, group_median
-from .raster import Grid, fill_gaps, parts, polygonize
+from .raster import Grid, fill_gaps, gaussian_filter, parts, polygonize
 
 __all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
@@ -343,8 +343,8 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     _, (ni, nj) = ndimage.distance_transform_edt(~known, return_indices=True)
     nearest = level[ni, nj]
     sigma = shadow_m / cell_m
-    weight = ndimage.gaussian_filter(known.astype(np.float64), sigma)
-    mean = ndimage.gaussian_filter(np.where(known, level, 0.0), sigma) / np.maximum(weight, 1e-12)
+    weight = gaussian_filter(known.astype(np.float64), sigma)
+    mean = gaussian_filter(np.where(known, level, 0.0), sigma) / np.maximum(weight, 1e-12)
     smooth = ~known & (weight > 1e-6) & (np.abs(mean - nearest) <= level_step_m)
     level = np.where(smooth, mean, nearest)
     # what else was seen, by its height above the walk level: standing on the ground
