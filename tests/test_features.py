@@ -673,3 +673,21 @@ def test_gaussian_filter_in_row_blocks_is_scipys_bit_for_bit(monkeypatch, thread
     for rows, sigma in ((400, 3.0), (700, 30.0), (250, 30.0), (90, 7.5)):
         image = rng.random((rows, 130)) * (rng.random((rows, 130)) < 0.3)
         assert np.array_equal(gaussian_filter(image, sigma), ndimage.gaussian_filter(image, sigma))
+
+
+def test_fill_holes_is_scipys_binary_fill_holes():
+    from scipy import ndimage
+
+    from urban_ground.core.features.raster import fill_holes
+
+    rng = np.random.default_rng(11)
+    for density in (0.0, 0.2, 0.45, 0.6, 0.9, 1.0):
+        for _ in range(6):
+            shape = tuple(int(v) for v in rng.integers(1, 80, 2))
+            mask = rng.random(shape) < density
+            assert np.array_equal(fill_holes(mask), ndimage.binary_fill_holes(mask))
+    ring = np.zeros((9, 9), bool)
+    ring[2:7, 2:7] = True
+    ring[3:6, 3:6] = False
+    ring[4, 4] = True  # an island in the hole stays, the hole is filled
+    assert fill_holes(ring)[2:7, 2:7].all() and not fill_holes(ring)[:2].any()

@@ -10,7 +10,7 @@ from scipy import ndimage
 
 from ..geometry import group_median
 
-__all__ = ["Grid", "polygonize", "dilate_disk", "fill_gaps", "gaussian_filter", "parts", "rasterize"]
+__all__ = ["Grid", "polygonize", "dilate_disk", "fill_gaps", "fill_holes", "gaussian_filter", "parts", "rasterize"]
 
 
 class Grid:
@@ -190,6 +190,23 @@ def fill_gaps(mask, radius_cells):
     # eroded: no cell outside *grown* within the radius
     closed = ~dilate_disk(~grown, radius_cells)
     return closed[pad:-pad, pad:-pad] | mask
+
+
+def fill_holes(mask):
+    """``ndimage.binary_fill_holes(mask)`` of a 2-D mask, in one labelling pass.
+
+    scipy grows the outside in from the border one dilation at a time, as many times as
+    the widest background runs (0.3 s per call on street 3's sidewalk grid). Here the
+    background's 4-connected parts (scipy's default structure) are labelled once; the
+    holes are those that do not touch the array's edge. O(C).
+    """
+    mask = np.asarray(mask, dtype=bool)
+    background, _ = ndimage.label(~mask)
+    edge = np.unique(np.concatenate([background[0], background[-1], background[:, 0], background[:, -1]]))
+    outside = np.zeros(int(background.max()) + 1, dtype=bool)
+    outside[edge] = True
+    outside[0] = False  # the mask itself
+    return ~outside[background]
 
 
 def parts(labels, n, cell_m, min_area_m2):

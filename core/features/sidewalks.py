@@ -18,7 +18,7 @@ from scipy import ndimage
 
 from .. import classes as C
 from ..geometry import grid_levels, group_median
-from .raster import Grid, fill_gaps, gaussian_filter, parts, polygonize
+from .raster import Grid, fill_gaps, fill_holes, gaussian_filter, parts, polygonize
 
 __all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
@@ -417,7 +417,7 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         to_curb = curb_side(part, curb_cells, axis, cell_m) & ~other_level & ~surface
         # slivers of shadow left inside between the bridged shadows and that extension
         walk_area = part | to_curb
-        gaps = ndimage.binary_fill_holes(walk_area) & ~walk_area & ~other_level
+        gaps = fill_holes(walk_area) & ~walk_area & ~other_level
         lab_g, n_g = ndimage.label(gaps)
         if n_g:
             seen_share = ndimage.mean(observed, lab_g, np.arange(1, n_g + 1))
@@ -436,7 +436,7 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         to_wall = _to_edges(part, standing, gap_m / cell_m) & ~surface & ~classed
         base = part | flat_here | to_curb | to_wall
         # (a bench by the wall is one once the walk runs on to the wall behind it)
-        holes = ndimage.binary_fill_holes(base) & ~base
+        holes = fill_holes(base) & ~base
         lab_h, n_h = ndimage.label(holes)
         if n_h:
             idx = np.arange(1, n_h + 1)
