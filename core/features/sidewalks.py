@@ -18,7 +18,7 @@ from scipy import ndimage
 
 from .. import classes as C
 from ..geometry import grid_levels, group_median
-from .raster import Grid, fill_gaps, fill_holes, gaussian_filter, parts, polygonize
+from .raster import Grid, dilate_disk, fill_gaps, fill_holes, gaussian_filter, parts, polygonize
 
 __all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
@@ -192,7 +192,7 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
         return out
     box = _part_box(part, int(np.ceil(near_m / cell_m)) + 2)
     p, c = part[box], curb[box]
-    near = ndimage.distance_transform_edt(~p) <= near_m / cell_m
+    near = dilate_disk(p, near_m / cell_m)
     perp = np.array([-axis[1], axis[0]])
     gi, gj = np.mgrid[0:p.shape[0], 0:p.shape[1]]
     u, v = gi * axis[0] + gj * axis[1], gi * perp[0] + gj * perp[1]
@@ -247,7 +247,7 @@ def _to_edges(part, edges, radius_cells):
         return out
     p, e = part[box], edges[box]
     gap = fill_gaps(p | e, radius_cells) & ~p & ~e
-    out[box] = gap & (ndimage.distance_transform_edt(~p) <= 2 * radius_cells)
+    out[box] = gap & dilate_disk(p, 2 * radius_cells)
     return out
 
 
