@@ -114,8 +114,11 @@ def _strip_edges(header, tile_m):
     return axis, origin, n
 
 
-def classify_strip(strip_path, trajectory, params, result_path, progress=None):
+def classify_strip(strip_path, trajectory, params, result_path, origin=None, progress=None):
     """Classify one strip file and save its classes and regions to *result_path* (.npz).
+
+    *origin*: the whole file's local origin (``io.read_cloud``), so that the strip is
+    classified in the same coordinates as the file would be in one piece.
 
     Returns the classifier's messages. A strip the trajectory does not cross is classified
     without it (said in the messages).
@@ -125,7 +128,7 @@ def classify_strip(strip_path, trajectory, params, result_path, progress=None):
 
     from . import classes as C
 
-    cloud = read_cloud(strip_path)
+    cloud = read_cloud(strip_path, origin=origin)
     messages = []
     try:
         try:
@@ -285,7 +288,7 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
     pass), class_counts ((256,) points per class code), messages
     """
     from .executor import run_tasks
-    from .io.las import ClassifiedLayout, _header_crs_wkt
+    from .io.las import ClassifiedLayout, _header_crs_wkt, _local_origin
 
     if tile_m is None:
         tile_m = default_strip_m(input_path, overlap_m)
@@ -317,7 +320,9 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
         seconds["split"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         results = [p[:-4] + ".npz" for p in strips]
-        messages = run_tasks(classify_strip, [(p, trajectory, params, r) for p, r in zip(strips, results)],
+        # every strip in the file's own local frame
+        origin = _local_origin(header)
+        messages = run_tasks(classify_strip, [(p, trajectory, params, r, origin) for p, r in zip(strips, results)],
                              scheduler=scheduler, progress=part(0.1, 0.9), task_progress=True)
         seconds["classify"] = time.perf_counter() - t0
         t0 = time.perf_counter()

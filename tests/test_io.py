@@ -64,6 +64,24 @@ def test_local_coordinates_keep_millimetres_at_utm_offsets(tmp_path, las_file):
     np.testing.assert_allclose(d_local, d_file, atol=1e-9)
 
 
+def test_a_part_of_a_file_read_in_the_files_frame_has_the_same_coordinates_to_the_bit(tmp_path, las_file):
+    """A strip of a big file (core/stream.py) is read in the file's local frame: its points
+    have the very same float64 coordinates as in the whole file, not ones off by a whole
+    metre's rounding."""
+    src = las_file(tmp_path / "whole.las", point_format=1, n=3000, offset=(5.3e5, 4.7e6, 250.0))
+    whole = read_cloud(tmp_path / "whole.las")
+    part = laspy.LasData(laspy.LasHeader(point_format=src.header.point_format, version=src.header.version))
+    part.header.offsets, part.header.scales = src.header.offsets, src.header.scales
+    east = np.asarray(src.x) > np.median(np.asarray(src.x))
+    part.points = src.points[east].copy()
+    part.write(tmp_path / "part.las")
+    own = read_cloud(tmp_path / "part.las")
+    assert not np.array_equal(own.origin, whole.origin)  # its own minimum is elsewhere
+    framed = read_cloud(tmp_path / "part.las", origin=whole.origin)
+    np.testing.assert_array_equal(framed.origin, whole.origin)
+    assert np.array_equal(framed.xyz, whole.xyz[east])
+
+
 @pytest.mark.parametrize("point_format,epsg", [(1, 25829), (6, 28992)])
 def test_crs_is_read_and_written(tmp_path, las_file, point_format, epsg):
     import pyproj

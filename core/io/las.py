@@ -310,13 +310,17 @@ def _check_fits_in_memory(path, header):
                          f"(--tile-m / strip width) instead.")
 
 
-def read_cloud(path):
+def read_cloud(path, origin=None):
     """Read a LAS/LAZ file with every dimension.
 
     Parameters
     ----------
     path : str or os.PathLike
         LAS 1.0-1.4 or LAZ file, point formats 0-10.
+    origin : array-like (3,), optional
+        The local frame's origin (CRS units). Default: the header's minimum rounded down
+        to whole metres. A strip of a bigger file is read in the file's own frame, so it
+        is classified in the same coordinates, to the last bit, as the whole file.
 
     Returns
     -------
@@ -344,7 +348,7 @@ def read_cloud(path):
         raise InputError(f"Input '{path}' is truncated or its header is wrong: the header "
                          f"says {expected} points, the file holds {len(las.points)}; "
                          f"copy or export it again.")
-    origin = _local_origin(las.header)
+    origin = _local_origin(las.header) if origin is None else np.asarray(origin, dtype=np.float64).reshape(3)
     xyz = _local_xyz(las.points, las.header, origin)
     if not np.all(np.isfinite(xyz)):  # finite scale and offset can still overflow (found by fuzzing)
         raise InputError(f"Input '{path}' has coordinates that are not finite numbers (scales "
