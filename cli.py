@@ -137,7 +137,8 @@ def _cmd_extract(args):
 
         check_output_path(args.osm, inputs=[args.input], overwrite=args.overwrite)
     layers, std, crs_wkt = extract_file(args.input, args.output, standard=args.standard,
-                                        progress=_Progress("extracting"), overwrite=args.overwrite)
+                                        progress=_Progress("extracting"), overwrite=args.overwrite,
+                                        tile_m=args.tile_m, scheduler=args.scheduler)
     print(f"Accessibility layers ({std.name}) -> {os.path.abspath(args.output)}")
     for name in LAYERS:
         print(f"  {name:10s} {len(layers.get(name, [])):5d}")
@@ -276,6 +277,11 @@ def build_parser():
                    help="standard profile: iso21542 (default), ada2010, es-tma851, or a path to your own JSON")
     p.add_argument("--osm", help="also write an OSM/OpenSidewalks-tagged GeoJSON (EPSG:4326) here")
     p.add_argument("--overwrite", action="store_true", help="replace the outputs if they exist (else refused)")
+    p.add_argument("--tile-m", type=float,
+                   help="extract a file of any size in strips this wide (metres), stitched at their borders: "
+                        "memory is set by the strip, not the file (chosen by itself when the file is too big)")
+    p.add_argument("--scheduler", help="extract the strips on Dask: 'local' or a scheduler address tcp://host:8786 "
+                                       "(implies strips of --tile-m, default 120)")
     p.set_defaults(func=_cmd_extract)
 
     p = sub.add_parser("audit", help="the whole audit: classify, extract the layers, map the barriers, write "

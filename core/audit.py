@@ -137,6 +137,24 @@ class _Stages:
         return lambda f: self(lo + (hi - lo) * float(f))
 
 
+def _xy_and_classes(path, chunk_points=1_000_000):
+    """x, y (N, 2) float64 in the CRS and classification (N,) uint8 of a LAS/LAZ, read in
+    chunks (17 bytes a point, not the whole records)."""
+    import laspy
+
+    with laspy.open(path) as reader:
+        n = reader.header.point_count
+        xy = np.empty((n, 2), dtype=np.float64)
+        cls = np.empty(n, dtype=np.uint8)
+        start = 0
+        for points in reader.chunk_iterator(chunk_points):
+            stop = start + len(points)
+            xy[start:stop, 0], xy[start:stop, 1] = points.x, points.y
+            cls[start:stop] = points.classification
+            start = stop
+    return xy, cls
+
+
 def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=None, reference=None,
               render_maps=None, export_pdf=None, progress=None, on_stage=None, progress_per_stage=False,
               overwrite=False, scheduler=None, tile_m=None, overlap_m=5.0, worker=False):
@@ -231,9 +249,24 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
 
         stages.begin("extract")
         std = load_standard(standard)  # a bad profile is reported before the cloud is read
-        cloud = read_cloud(paths["classified"])  # read once: the layers and the class raster
-        crs_wkt = cloud.crs_wkt
-        layers, _ = extract_cloud(cloud, std, progress=stages.part(0, 0.7))
+        strip_m = res.get("strip_m") if len(inputs) == 1 and res["strips"] else None
+        if strip_m:
+            # a scan classified in strips is extracted in strips too (stitched at their
+            # borders), and the class raster read in chunks: memory stays set by the strip
+            from .features.strips import extract_large
+
+            layers, _, crs_wkt, n_strips = extract_large(paths["classified"], std, tile_m=strip_m,
+                                                         scheduler=scheduler, progress=stages.part(0, 0.7),
+                                                         work_dir=staging)
+            messages.append(f"layers extracted in {n_strips} strips of {strip_m:g} m, joined at their borders")
+            xy, cls = _xy_and_classes(paths["classified"])
+        else:
+            cloud = read_cloud(paths["classified"])  # read once: the layers and the class raster
+            crs_wkt = cloud.crs_wkt
+            layers, _ = extract_cloud(cloud, std, progress=stages.part(0, 0.7))
+            cls = np.asarray(cloud.las.classification)
+            xy = cloud.absolute_xyz()[:, :2]
+            del cloud
         # the places a wheelchair user (the standard's limits) cannot reach from the street
         profile = Profile.wheelchair(std)
         try:
@@ -244,8 +277,6 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         stages(0.8)
         write_layers(paths["gpkg"], layers, crs_wkt, schema=dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]))
         export_osm(layers, crs_wkt, paths["osm"])
-        cls = np.asarray(cloud.las.classification)
-        xy = cloud.absolute_xyz()[:, :2]
         write_class_geotiff(paths["classes"], xy, cls, crs_wkt, cell_m=_CLASS_CELL_M)
         evaluation = None
         if reference:
@@ -270,7 +301,7 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
                 fh.write(last)
         else:
             del paths["map"]
-        del cloud, xy
+        del xy
         stages(1.0)
 
         stages.begin("report")

@@ -61,6 +61,26 @@ def _first_coordinate(geom):
     return c[0], c[1]
 
 
+def test_cli_extract_in_strips_writes_the_layers_of_one_piece(classified, tmp_path, cli):
+    from osgeo import ogr
+
+    one, strips = tmp_path / "one.gpkg", tmp_path / "strips.gpkg"
+    assert cli("extract", classified, "--output", one).returncode == 0
+    res = cli("extract", classified, "--output", strips, "--tile-m", "8")
+    assert res.returncode == 0, res.stderr
+    count = {}
+    for path in (one, strips):
+        ds = ogr.Open(str(path))
+        count[path] = {ds.GetLayer(i).GetName(): ds.GetLayer(i).GetFeatureCount() for i in range(ds.GetLayerCount())}
+        ds = None
+    assert set(count[one]) == set(count[strips])
+    for name in ("stairs", "steps", "ramps", "roads"):
+        assert count[strips][name] == count[one][name], name
+    assert abs(count[strips]["curbs"] - count[one]["curbs"]) <= 2
+    unclassified = cli("extract", tmp_path / "missing.laz", "--output", tmp_path / "x.gpkg", "--tile-m", "8")
+    assert unclassified.returncode == 2 and "Traceback" not in unclassified.stderr
+
+
 def test_cli_extract_refuses_an_unclassified_cloud(small_scene, tmp_path, cli):
     res = cli("extract", small_scene[1]["scene"], "--output", tmp_path / "x.gpkg")
     assert res.returncode == 2

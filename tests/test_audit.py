@@ -187,6 +187,24 @@ def test_tiled_audit_matches_the_whole_scene(small_scene, tmp_path):
     assert abs(length["tiled"] - length["whole"]) < 0.1 * length["whole"]
 
 
+def test_audit_in_strips_extracts_its_layers_in_strips_like_the_whole_scene(small_scene, tmp_path):
+    """A scan classified in strips has its layers extracted in strips (memory set by the
+    strip) and joined at the borders: the staircases, ramps and curbs of the whole scan."""
+    _, paths = small_scene
+    whole = run_audit([paths["scene"]], tmp_path / "whole", trajectory=paths["trajectory"])
+    strips = run_audit([paths["scene"]], tmp_path / "strips", trajectory=paths["trajectory"], tile_m=12.0)
+    assert any(m.startswith("layers extracted in") for m in strips.messages), strips.messages
+    assert not any(m.startswith("layers extracted in") for m in whole.messages)
+    assert strips.summary["points"] == whole.summary["points"]
+    for name in ("stairs", "ramps"):
+        assert len(strips.layers[name]) == len(whole.layers[name]), name
+    assert len(strips.layers["curbs"]) <= len(whole.layers["curbs"]) + 2
+    length = {k: sum(r["length_m"] for r in v.layers["curbs"]) for k, v in (("whole", whole), ("strips", strips))}
+    assert abs(length["strips"] - length["whole"]) < 0.05 * length["whole"]
+    assert os.path.isfile(strips.paths["classes"]) and os.path.isfile(strips.paths["map"])
+    assert not [f for f in os.listdir(tmp_path / "strips") if f.startswith(".urban_ground")]
+
+
 def test_cli_audit(small_scene, tmp_path, cli):
     _, paths = small_scene
     out = tmp_path / "cli"

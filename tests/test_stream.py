@@ -13,12 +13,17 @@ from urban_ground.core.stream import classify_large
 
 
 @pytest.fixture(scope="module")
-def whole(small_scene, tmp_path_factory):
+def whole_path(small_scene, tmp_path_factory):
     """The small scene classified in one piece (the reference for the strips)."""
     _, paths = small_scene
     out = tmp_path_factory.mktemp("whole") / "whole.laz"
     classify_file(paths["scene"], out, trajectory=paths["trajectory"])
-    return laspy.read(out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def whole(whole_path):
+    return laspy.read(whole_path)
 
 
 @pytest.fixture(scope="module")
@@ -185,3 +190,37 @@ def test_default_strip_width_narrows_for_a_dense_scan(tmp_path, monkeypatch, mem
     assert DEFAULT_STRIP_M == 120.0 and 230 < memory_needed_mb(26_000) < 240
     monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", str(memory_mb))
     assert default_strip_m(path, overlap_m=5.0) == width_m
+
+
+def test_layers_extracted_in_strips_are_the_layers_of_one_piece(whole_path):
+    """Curbs, sidewalks and roads cut at the strip borders are joined again (not one
+    feature per strip), stairs and ramps are kept once, barriers derived from the whole."""
+    from collections import Counter
+
+    from urban_ground.core.features import extract_cloud_file
+    from urban_ground.core.features.strips import extract_large
+
+    one, _, crs = extract_cloud_file(whole_path)
+    strips, _, crs_strips, n_strips = extract_large(whole_path, tile_m=8.0, overlap_m=3.9)
+    assert n_strips >= 3 and crs_strips == crs
+    for name in ("stairs", "steps", "ramps", "roads"):
+        assert len(strips[name]) == len(one[name]), name
+    assert len(one["curbs"]) and len(one["sidewalks"])
+    # joined across the borders: about as many features as in one piece, not n_strips times
+    assert len(strips["curbs"]) <= len(one["curbs"]) + 2
+    assert len(strips["sidewalks"]) <= len(one["sidewalks"]) + 1
+    length = [sum(r["length_m"] for r in layer["curbs"]) for layer in (one, strips)]
+    assert abs(length[1] - length[0]) <= 0.03 * length[0]
+    for name in ("sidewalks", "roads"):
+        area = [sum(r["area_m2"] for r in layer[name]) for layer in (one, strips)]
+        assert abs(area[1] - area[0]) <= 0.02 * area[0], name
+        assert all(r["geometry"].is_valid and r["geometry"].geom_type == "Polygon" for r in strips[name])
+    assert all(r["geometry"].geom_type == "LineString" for r in strips["curbs"])
+    widths = [sorted(r["min_width_m"] for r in layer["sidewalks"]) for layer in (one, strips)]
+    assert min(widths[1]) == pytest.approx(min(widths[0]), abs=0.1)
+    reasons = [Counter(r["reason"] for r in layer["barriers"]) for layer in (one, strips)]
+    assert set(reasons[1]) == set(reasons[0])
+    # the records are in the CRS frame, like extract_cloud_file's
+    xy = np.array([r["geometry"].centroid.coords[0] for r in strips["curbs"]])
+    xy_one = np.array([r["geometry"].centroid.coords[0] for r in one["curbs"]])
+    assert np.abs(xy.mean(axis=0) - xy_one.mean(axis=0)).max() < 5.0

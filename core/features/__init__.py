@@ -115,14 +115,29 @@ def extract_cloud(cloud, standard="iso21542", progress=None):
     return to_crs_frame(extract_features(cloud.xyz, cls, std, progress), cloud.origin), std
 
 
-def extract_cloud_file(classified_path, standard="iso21542", progress=None):
+def extract_cloud_file(classified_path, standard="iso21542", progress=None, tile_m=None, scheduler=None):
     """Read a classified LAS/LAZ and extract every layer.
+
+    With *tile_m* (m), or when the file is too big to handle in one piece in the memory
+    available, the layers are extracted strip by strip and stitched
+    (:func:`urban_ground.core.features.strips.extract_large`): memory is then set by the
+    strip, not the file. *scheduler*: where the strips go (core/executor.py).
 
     Returns (layers in the CRS frame, the Standard, the cloud's CRS as WKT or None).
     """
     from ..io import read_cloud
+    from ..stream import too_big_for_memory
 
     std = load_standard(standard)  # a bad profile is reported before the cloud is read
+    reason = None if tile_m is not None or scheduler is not None else too_big_for_memory(classified_path)
+    if tile_m is not None or scheduler is not None or reason:
+        from .strips import extract_large
+
+        if reason:
+            log.info("%s: the layers are extracted in strips", reason)
+        layers, std, crs_wkt, _ = extract_large(classified_path, std, tile_m=tile_m, scheduler=scheduler,
+                                                progress=progress)
+        return layers, std, crs_wkt
     cloud = read_cloud(classified_path)
     layers, _ = extract_cloud(cloud, std, progress)
     return layers, std, cloud.crs_wkt
@@ -138,15 +153,17 @@ def write_layers(path, layers, crs_wkt=None, overwrite=True, schema=None):
                overwrite=overwrite)
 
 
-def extract_file(classified_path, output_path, standard="iso21542", progress=None, overwrite=True):
-    """Read a classified LAS/LAZ, extract every layer and write them to a GeoPackage.
+def extract_file(classified_path, output_path, standard="iso21542", progress=None, overwrite=True, tile_m=None,
+                 scheduler=None):
+    """Read a classified LAS/LAZ, extract every layer and write them to a GeoPackage
+    (*tile_m*, *scheduler*: see :func:`extract_cloud_file`).
 
     Returns the layers (CRS frame), the standard used and the CRS (WKT).
     """
     from ..io import check_output_path
 
     check_output_path(output_path, inputs=[classified_path], overwrite=overwrite)
-    layers, std, crs_wkt = extract_cloud_file(classified_path, standard, progress)
+    layers, std, crs_wkt = extract_cloud_file(classified_path, standard, progress, tile_m=tile_m, scheduler=scheduler)
     write_layers(output_path, layers, crs_wkt, overwrite=overwrite)
     for name in LAYERS:
         log.info("%s: %d features", name, len(layers.get(name, [])))
