@@ -262,11 +262,15 @@ def _area_record(members, geom, layer, standard, sidewalk_issues, axis):
     else:
         first = members[0]
     rec = {k: v for k, v in first.items() if not k.startswith("_")}
+    if len(members) == 1 and members[0]["_share"] >= 1 - 1e-9:
+        return rec  # inside the strip's own slab: as the strip measured it
     rec["geometry"] = geom
-    rec["area_m2"] = round(float(geom.area), 2)
+    # the extraction's area counts raster cells, not the outline's area: each piece keeps
+    # its share of it
+    area = np.array([m["area_m2"] * m["_share"] for m in members])
+    rec["area_m2"] = round(float(area.sum()), 2)
     if layer != "sidewalks":
         return rec
-    area = np.array([m["geometry"].area for m in members])
     weight = area / max(area.sum(), 1e-12)
     surface = [m["surface_min_width_m"] for m in (trusted or members)]
     rec["surface_min_width_m"] = max(min(surface) if trusted else max(surface), rec["min_width_m"])
