@@ -4,7 +4,7 @@ from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingException,
                        QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
                        QgsProcessingParameterFileDestination)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback
+from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
 from .layer_styles import STYLE_DIR, style_layer
 from .sinks import SINK_TYPES, WKB_TYPES, add_records, qgis_fields
 
@@ -42,6 +42,8 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
     STANDARD = "STANDARD"
     STANDARD_FILE = "STANDARD_FILE"
     OUTPUT_GPKG = "OUTPUT_GPKG"
+    STRIP_WIDTH = "STRIP_WIDTH"
+    SCHEDULER = "SCHEDULER"
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "shapely")
 
@@ -69,7 +71,10 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
             "- roads, and barriers: points where a wheelchair user cannot pass, with reason and severity.\n\n"
             "Thresholds come from a standard profile (ISO 21542, ADA 2010, Spain's Orden TMA/851/2021, or "
             "your own JSON file in the same format). Field names follow OpenStreetMap (kerb, step_count, "
-            "incline, wheelchair). Loaded layers get the plugin's styles and value maps, ready to edit.")
+            "incline, wheelchair). Loaded layers get the plugin's styles and value maps, ready to edit.\n\n"
+            "Large files: a strip width (advanced, metres) extracts the layers strip by strip, each with 10 m "
+            "of context, and joins the curbs, sidewalks and roads that cross the strips' borders; memory is "
+            "then set by the strip, not the file. A file too big for the memory is done so by itself.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         from ..core.features.schema import LAYERS
@@ -89,6 +94,8 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT_GPKG, self.tr("All layers in one GeoPackage"), fileFilter="GeoPackage (*.gpkg)",
             optional=True, createByDefault=False))
+        for p in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
+            self.addParameter(p)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         from ..core.features import extract_cloud_file
@@ -98,7 +105,9 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
         path = self.parameterAsFile(parameters, self.INPUT, context)
         standard = (self.parameterAsFile(parameters, self.STANDARD_FILE, context)
                     or STANDARD_IDS[self.parameterAsEnum(parameters, self.STANDARD, context)])
-        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90))
+        strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
+        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90),
+                                         tile_m=strip_m, scheduler=scheduler)
         feedback.pushInfo(self.tr(f"Standard: {std.name}"))
         crs = QgsCoordinateReferenceSystem.fromWkt(crs_wkt) if crs_wkt else QgsCoordinateReferenceSystem()
         results = {}

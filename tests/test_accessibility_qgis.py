@@ -132,6 +132,23 @@ def test_processing_extract_gpkg_opens_in_qgis_with_styles(qgis_app, classified,
     del layers, side
 
 
+def test_processing_extract_in_strips_gives_the_layers_of_one_piece(qgis_app, classified, tmp_path):
+    import processing
+
+    from urban_ground.core.features import extract_cloud_file
+
+    one, _, _ = extract_cloud_file(classified)
+    gpkg = tmp_path / "strips.gpkg"
+    processing.run("urbanground:extractaccessibility", {
+        "INPUT": classified, "STANDARD": 0, "OUTPUT_GPKG": str(gpkg), "STRIP_WIDTH": 8.0})
+    layers = _open_layers(str(gpkg))
+    for name in ("stairs", "steps", "ramps", "roads"):
+        assert layers[name].featureCount() == len(one[name]), name
+    assert abs(layers["curbs"].featureCount() - len(one["curbs"])) <= 2
+    assert abs(layers["sidewalks"].featureCount() - len(one["sidewalks"])) <= 1
+    del layers
+
+
 def test_processing_extract_bad_input_is_processing_exception(qgis_app, small_scene, tmp_path):
     import processing
     from qgis.core import QgsProcessingException
