@@ -251,8 +251,12 @@ def _to_edges(part, edges, radius_cells):
     return out
 
 
-def _slopes(xyz, axis, step_m=2.0):
-    """Median running and cross slope (%) of planes fitted to stretches along *axis*."""
+def _slopes(xyz, axis, step_m=2.0, samples=None):
+    """Median running and cross slope (%) of planes fitted to stretches along *axis*.
+
+    *samples*, a list, gets (x, y, running %, cross %) of every stretch (its centre), from
+    which the slopes of a sidewalk joined across strip borders are taken again
+    (features.strips)."""
     perp = np.array([-axis[1], axis[0]])
     u = xyz[:, :2] @ axis
     run, cross = [], []
@@ -269,6 +273,9 @@ def _slopes(xyz, axis, step_m=2.0):
             coef = np.linalg.lstsq(a[keep], p[keep, 2], rcond=None)[0]
         run.append(abs(coef[0]))
         cross.append(abs(coef[1]))
+        if samples is not None:
+            centre = p[:, :2].mean(axis=0)
+            samples.append((float(centre[0]), float(centre[1]), 100 * float(run[-1]), 100 * float(cross[-1])))
     if not run:
         return None, None
     return 100 * float(np.median(run)), 100 * float(np.median(cross))
@@ -449,7 +456,8 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
         # the surface holds the clear walk, so it is at least as wide; a narrower figure
         # comes from a cross section the clear width did not trust (one ending in a shadow)
         surface_width = max(surface_width, width)
-        running, cross = _slopes(xyz[members], axis)
+        stretches = []
+        running, cross = _slopes(xyz[members], axis, samples=stretches)
         poly = polygonize(walk_area, grid)
         if poly is None:
             continue
@@ -459,7 +467,7 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
                "area_m2": round(float(area), 2), "length_m": round(float(length), 2),
                "cross_slope_pct": None if cross is None else round(cross, 2),
                "running_slope_pct": None if running is None else round(running, 2),
-               "narrowest_xy": grid.origin + (np.asarray(where) + 0.5) * cell_m}
+               "narrowest_xy": grid.origin + (np.asarray(where) + 0.5) * cell_m, "slope_stretches": stretches}
         issues = sidewalk_issues(rec, standard)
         rec["issues"] = "; ".join(issues)
         rec["compliant"] = int(not issues)

@@ -221,7 +221,8 @@ def _join_areas(pieces, axis, borders, layer, standard):
     """Join the polygon pieces that meet along a border (their union is one polygon).
 
     Fields of a joined sidewalk: the narrowest width of its pieces and where it is (see
-    :func:`_area_record`), area and length summed, shares and slopes averaged by area;
+    :func:`_area_record`), area and length summed, the unobserved share averaged by area,
+    the slopes the median of the 2 m stretches fitted inside the strips' own slabs;
     compliance from the standard again."""
     from .sidewalks import sidewalk_issues
 
@@ -277,9 +278,15 @@ def _area_record(members, geom, layer, standard, sidewalk_issues, axis):
     rec["length_m"] = round(float(sum(m["length_m"] * m["_share"] for m in members)), 2)
     rec["mean_width_m"] = round(rec["area_m2"] / max(rec["length_m"], 1e-9), 3)
     rec["unobserved_pct"] = round(float(np.dot(weight, [m["unobserved_pct"] for m in members])), 1)
-    for key in ("cross_slope_pct", "running_slope_pct"):
-        values = [(w, m[key]) for w, m in zip(weight, members) if m[key] is not None]
-        rec[key] = None if not values else round(sum(w * v for w, v in values) / sum(w for w, _ in values), 2)
+    # the slopes: the median over the 2 m stretches every strip fitted inside its own
+    # slab, as the one piece takes it over all of them (an average of the pieces' medians
+    # moved a 2.00 % cross slope to 2.01 %, over the limit)
+    stretches = np.array([st for m in members for st in m.get("slope_stretches", [])
+                          if _owns(st[:2], axis, *m["_slab"])], dtype=np.float64).reshape(-1, 4)
+    if len(stretches):
+        rec["running_slope_pct"] = round(float(np.median(stretches[:, 2])), 2)
+        rec["cross_slope_pct"] = round(float(np.median(stretches[:, 3])), 2)
+    rec["slope_stretches"] = stretches.tolist()
     issues = sidewalk_issues(rec, standard)
     rec["issues"] = "; ".join(issues)
     rec["compliant"] = int(not issues)
