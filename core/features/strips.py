@@ -28,7 +28,7 @@ import shapely
 
 from ..errors import InputError
 
-__all__ = ["extract_large", "extract_strip", "DEFAULT_EXTRACT_OVERLAP_M"]
+__all__ = ["extract_large", "extract_strip", "stitch_layers", "DEFAULT_EXTRACT_OVERLAP_M"]
 
 #: context each strip's extraction sees beyond its borders (m): more than a flight of
 #: stairs or a ramp is long on a street (2-8 m), so the strip that owns their centre sees
