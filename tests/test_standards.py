@@ -208,3 +208,13 @@ def test_no_qgis_or_qt_imports():
     names = [a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names]
     names += [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
     assert not [n for n in names if n.split(".")[0].lower() in ("qgis", "pyqt5", "pyqt6", "qtpy", "pyside2")]
+
+
+def test_a_breach_reads_as_one():
+    """A value just over its limit is shown with the decimals that tell them apart."""
+    from urban_ground.core.features.standards import breach_text
+
+    assert breach_text("cross slope", 2.01, ">", 2.0, "%", 1) == "cross slope 2.01 % > 2.00 %"
+    assert breach_text("cross slope", 3.4, ">", 2.0, "%", 1) == "cross slope 3.4 % > 2.0 %"
+    assert breach_text("clear width", 0.385, "<", 1.2, "m", 2) == "clear width 0.39 m < 1.20 m"
+    assert breach_text("width", 1.1996, "<", 1.2, "m", 2) == "width 1.1996 m < 1.2000 m"

@@ -20,6 +20,7 @@ from scipy.spatial import cKDTree
 from .. import classes as C
 from ..geometry import resample_polyline
 from .raster import Grid, fill_gaps, polygonize
+from .standards import breach_text
 
 __all__ = ["extract_ramps", "ramp_issues"]
 
@@ -36,14 +37,14 @@ def ramp_issues(rec, standard):
         cross_limit = v("ramp_cross_slope_max_pct")
         width_limit = v("ramp_width_min_m")
         if rec["rise_m"] > v("ramp_rise_max_m"):
-            issues.append(f"rise {rec['rise_m']:.2f} m > {v('ramp_rise_max_m'):.2f} m without a landing")
+            issues.append(breach_text("rise", rec["rise_m"], ">", v("ramp_rise_max_m"), "m", 2) + " without a landing")
     rec["slope_limit_pct"] = limit
     if rec["running_slope_pct"] > limit:
-        issues.append(f"running slope {rec['running_slope_pct']:.1f} % > {limit:.1f} %")
+        issues.append(breach_text("running slope", rec["running_slope_pct"], ">", limit, "%", 1))
     if rec["cross_slope_pct"] > cross_limit:
-        issues.append(f"cross slope {rec['cross_slope_pct']:.1f} % > {cross_limit:.1f} %")
+        issues.append(breach_text("cross slope", rec["cross_slope_pct"], ">", cross_limit, "%", 1))
     if rec["width_m"] < width_limit:
-        issues.append(f"width {rec['width_m']:.2f} m < {width_limit:.2f} m")
+        issues.append(breach_text("width", rec["width_m"], "<", width_limit, "m", 2))
     return issues
 
 

@@ -19,6 +19,7 @@ from scipy import ndimage
 from .. import classes as C
 from ..geometry import grid_levels, group_median
 from .raster import Grid, dilate_disk, fill_gaps, fill_holes, gaussian_filter, parts, polygonize
+from .standards import breach_text
 
 __all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
 
@@ -285,11 +286,11 @@ def sidewalk_issues(rec, standard):
     v = standard.value
     issues = []
     if rec["min_width_m"] < v("walk_clear_width_min_m"):
-        issues.append(f"clear width {rec['min_width_m']:.2f} m < {v('walk_clear_width_min_m'):.2f} m")
+        issues.append(breach_text("clear width", rec["min_width_m"], "<", v("walk_clear_width_min_m"), "m", 2))
     if rec["running_slope_pct"] is not None and rec["running_slope_pct"] > v("walk_running_slope_max_pct"):
-        issues.append(f"running slope {rec['running_slope_pct']:.1f} % > {v('walk_running_slope_max_pct'):.1f} %")
+        issues.append(breach_text("running slope", rec["running_slope_pct"], ">", v("walk_running_slope_max_pct"), "%", 1))
     if rec["cross_slope_pct"] is not None and rec["cross_slope_pct"] > v("walk_cross_slope_max_pct"):
-        issues.append(f"cross slope {rec['cross_slope_pct']:.1f} % > {v('walk_cross_slope_max_pct'):.1f} %")
+        issues.append(breach_text("cross slope", rec["cross_slope_pct"], ">", v("walk_cross_slope_max_pct"), "%", 1))
     return issues
 
 

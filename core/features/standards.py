@@ -19,7 +19,7 @@ from types import MappingProxyType
 
 from ..errors import InputError
 
-__all__ = ["Standard", "load_standard", "STANDARD_IDS"]
+__all__ = ["Standard", "load_standard", "STANDARD_IDS", "breach_text"]
 
 #: ids of the profiles shipped in ``core/data/standards`` (file name = id + ".json")
 STANDARD_IDS = ("iso21542", "ada2010", "es-tma851")
@@ -407,3 +407,14 @@ def _parse(data, where, path):
     return Standard(id=std_id, name=name, source=source, short_name=short_name,
                     thresholds=MappingProxyType(thresholds), ramp_table=tuple(table),
                     path=os.path.abspath(path), note=note)
+
+
+def breach_text(name, value, op, limit, unit, decimals):
+    """An issue's text, ``"cross slope 2.01 % > 2.00 %"``: *value* and *limit* with
+    *decimals* decimals, or as many more (up to three) as it takes for them to read
+    differently; at one decimal a 2.01 % slope over a 2 % limit read "2.0 % > 2.0 %"."""
+    for digits in range(decimals, decimals + 4):
+        shown, bound = f"{value:.{digits}f}", f"{limit:.{digits}f}"
+        if shown != bound:
+            break
+    return f"{name} {shown} {unit} {op} {bound} {unit}"
