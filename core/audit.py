@@ -137,21 +137,18 @@ class _Stages:
         return lambda f: self(lo + (hi - lo) * float(f))
 
 
-def _xy_and_classes(path, chunk_points=1_000_000):
+def _xy_and_classes(path):
     """x, y (N, 2) float64 in the CRS and classification (N,) uint8 of a LAS/LAZ, read in
-    chunks (17 bytes a point, not the whole records)."""
-    import laspy
+    chunks (io.iter_chunks; 17 bytes a point, not the whole records)."""
+    from .io import iter_chunks, read_header
 
-    with laspy.open(path) as reader:
-        n = reader.header.point_count
-        xy = np.empty((n, 2), dtype=np.float64)
-        cls = np.empty(n, dtype=np.uint8)
-        start = 0
-        for points in reader.chunk_iterator(chunk_points):
-            stop = start + len(points)
-            xy[start:stop, 0], xy[start:stop, 1] = points.x, points.y
-            cls[start:stop] = points.classification
-            start = stop
+    n = read_header(path).point_count
+    xy = np.empty((n, 2), dtype=np.float64)
+    cls = np.empty(n, dtype=np.uint8)
+    for start, points in iter_chunks(path):
+        stop = start + len(points)
+        xy[start:stop, 0], xy[start:stop, 1] = points.x, points.y
+        cls[start:stop] = points.classification
     return xy, cls
 
 

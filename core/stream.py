@@ -150,7 +150,8 @@ def classify_strip(strip_path, trajectory, params, result_path, origin=None, pro
 
 
 def _split(path, work, tile_m, overlap_m, chunk_points, progress):
-    """Pass 1: write the strips. Returns (strip paths, index paths, n points, has classes)."""
+    """Pass 1: write the strips. Returns (strip paths, index paths, n points, has classes,
+    header, strip numbers): only the strips that got points, in order along the axis."""
     from .io.las import _not_las
 
     try:
@@ -204,7 +205,8 @@ def _split(path, work, tile_m, overlap_m, chunk_points, progress):
         raise InputError(f"Input '{path}' is truncated or its header is wrong: the header says {total} points, "
                          f"the file holds {start}; copy or export it again.")
     order = sorted(paths)
-    return ([paths[s] for s in order], [paths[s][:-4] + ".idx" for s in order], total, has_classes, header)
+    return ([paths[s] for s in order], [paths[s][:-4] + ".idx" for s in order], total, has_classes, header,
+            [int(s) for s in order])
 
 
 def _strip_header(header):
@@ -315,8 +317,8 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
 
     try:
         t0 = time.perf_counter()
-        strips, indices, n, has_classes, header = _split(input_path, work, tile_m, overlap_m, chunk_points,
-                                                         part(0.0, 0.1))
+        strips, indices, n, has_classes, header, _ = _split(input_path, work, tile_m, overlap_m, chunk_points,
+                                                            part(0.0, 0.1))
         seconds["split"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         results = [p[:-4] + ".npz" for p in strips]

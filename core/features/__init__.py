@@ -129,8 +129,9 @@ def extract_cloud_file(classified_path, standard="iso21542", progress=None, tile
     from ..stream import too_big_for_memory
 
     std = load_standard(standard)  # a bad profile is reported before the cloud is read
-    reason = None if tile_m is not None or scheduler is not None else too_big_for_memory(classified_path)
-    if tile_m is not None or scheduler is not None or reason:
+    asked = tile_m is not None or scheduler is not None
+    reason = None if asked else too_big_for_memory(classified_path)
+    if asked or reason:
         from .strips import extract_large
 
         if reason:

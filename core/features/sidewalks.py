@@ -21,7 +21,7 @@ from ..geometry import grid_levels, group_median
 from .raster import Grid, dilate_disk, fill_gaps, fill_holes, gaussian_filter, parts, polygonize
 from .standards import breach_text
 
-__all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues"]
+__all__ = ["curb_side", "extract_sidewalks", "min_clear_width", "sidewalk_issues", "judge_sidewalk"]
 
 
 def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, window_m=0.5, observed=None,
@@ -294,6 +294,18 @@ def sidewalk_issues(rec, standard):
     return issues
 
 
+def judge_sidewalk(rec, standard, min_width_m):
+    """Set *rec*'s ``issues``, ``compliant`` and ``wheelchair`` from the standard;
+    *min_width_m*: the narrowest clear width (wheelchair ``no`` below the standard's
+    passage, ``limited`` for any other failure)."""
+    issues = sidewalk_issues(rec, standard)
+    rec["issues"] = "; ".join(issues)
+    rec["compliant"] = int(not issues)
+    rec["wheelchair"] = "yes" if not issues else (
+        "no" if min_width_m < standard.value("wheelchair_passage_min_m") else "limited")
+    return rec
+
+
 def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5, level_step_m=0.05,
                       min_area_m2=2.0, obstacle_max_m=2.2, ground_band_m=1.0, hole_max_m2=2.0):
     """Sidewalk polygons of a classified cloud.
@@ -469,9 +481,6 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
                "cross_slope_pct": None if cross is None else round(cross, 2),
                "running_slope_pct": None if running is None else round(running, 2),
                "narrowest_xy": grid.origin + (np.asarray(where) + 0.5) * cell_m, "slope_stretches": stretches}
-        issues = sidewalk_issues(rec, standard)
-        rec["issues"] = "; ".join(issues)
-        rec["compliant"] = int(not issues)
-        rec["wheelchair"] = "yes" if not issues else ("no" if width < standard.value("wheelchair_passage_min_m") else "limited")
+        judge_sidewalk(rec, standard, width)
         out.append(rec)
     return out

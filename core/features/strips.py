@@ -18,7 +18,6 @@ Peak memory is that of one strip's extraction, whatever the file's size. Complex
 pass over the file plus the extraction of every strip (which sees ``2 * overlap_m`` of its
 neighbours), plus O(F log F) to stitch F features.
 """
-import os
 import pickle
 import shutil
 import tempfile
@@ -27,6 +26,8 @@ import numpy as np
 import shapely
 
 from ..errors import InputError
+from .curbs import curb_wheelchair
+from .sidewalks import judge_sidewalk
 
 __all__ = ["extract_large", "extract_strip", "stitch_layers", "DEFAULT_EXTRACT_OVERLAP_M"]
 
@@ -144,6 +145,14 @@ def _groups(pieces, joins):
     return [list(g) for g in np.split(order, cuts)]
 
 
+def _by_strip(pieces):
+    """strip index -> indices of its pieces."""
+    out = {}
+    for i, p in enumerate(pieces):
+        out.setdefault(p["_strip"], []).append(i)
+    return out
+
+
 def _border_end(line, axis, border):
     """Index (0 or -1) of the end of *line* on the border line, or None."""
     coords = np.asarray(line.coords)
@@ -157,12 +166,8 @@ def _join_curbs(pieces, axis, borders, standard):
     """Join the curb pieces that meet at a border (same kerb type, ends within
     :data:`_CURB_JOIN_M`); a joined stretch's heights are the median, lowest and highest
     of all its cross sections, as in one piece."""
-    from .curbs import curb_wheelchair
-
     joins, moved = [], {}
-    by_strip = {}
-    for i, p in enumerate(pieces):
-        by_strip.setdefault(p["_strip"], []).append(i)
+    by_strip = _by_strip(pieces)
     for s, border in borders.items():  # the border between strip s and s + 1
         for i in by_strip.get(s, []):
             a = pieces[i]
@@ -191,14 +196,13 @@ def _join_curbs(pieces, axis, borders, standard):
             lines.append(shapely.LineString(coords))
         geom = lines[0] if len(lines) == 1 else shapely.line_merge(shapely.MultiLineString(lines))
         if geom.geom_type != "LineString":  # not one chain (a curb that turns back): as cut
-            out.extend(_curb_record(pieces[i], lines[k], [pieces[i]], standard, curb_wheelchair)
-                       for k, i in enumerate(group))
+            out.extend(_curb_record(pieces[i], lines[k], [pieces[i]], standard) for k, i in enumerate(group))
             continue
-        out.append(_curb_record(pieces[group[0]], geom, [pieces[i] for i in group], standard, curb_wheelchair))
+        out.append(_curb_record(pieces[group[0]], geom, [pieces[i] for i in group], standard))
     return out
 
 
-def _curb_record(first, geom, members, standard, curb_wheelchair):
+def _curb_record(first, geom, members, standard):
     sections = np.array([sec for p in members for sec in p["sections"]], dtype=np.float64).reshape(-1, 3)
     rec = {k: v for k, v in first.items() if not k.startswith("_")}
     rec["geometry"] = geom
@@ -224,12 +228,8 @@ def _join_areas(pieces, axis, borders, layer, standard):
     :func:`_area_record`), area and length summed, the unobserved share averaged by area,
     the slopes the median of the 2 m stretches fitted inside the strips' own slabs;
     compliance from the standard again."""
-    from .sidewalks import sidewalk_issues
-
     joins = []
-    by_strip = {}
-    for i, p in enumerate(pieces):
-        by_strip.setdefault(p["_strip"], []).append(i)
+    by_strip = _by_strip(pieces)
     for s in borders:
         for i in by_strip.get(s, []):
             if not pieces[i]["_at_hi"]:
@@ -242,13 +242,13 @@ def _join_areas(pieces, axis, borders, layer, standard):
         members = [pieces[i] for i in group]
         geom = members[0]["geometry"] if len(members) == 1 else shapely.union_all([m["geometry"] for m in members])
         if geom.geom_type != "Polygon":  # pieces that only touch at a corner stay apart
-            out.extend(_area_record([m], m["geometry"], layer, standard, sidewalk_issues, axis) for m in members)
+            out.extend(_area_record([m], m["geometry"], layer, standard, axis) for m in members)
             continue
-        out.append(_area_record(members, geom, layer, standard, sidewalk_issues, axis))
+        out.append(_area_record(members, geom, layer, standard, axis))
     return out
 
 
-def _area_record(members, geom, layer, standard, sidewalk_issues, axis):
+def _area_record(members, geom, layer, standard, axis):
     """One record of the pieces *members* (already joined into *geom*)."""
     # a strip measures its piece's narrowest width over the piece and the overlap; where
     # the narrowest lies outside the strip's own slab it is near the overlap's outer cut,
@@ -287,12 +287,7 @@ def _area_record(members, geom, layer, standard, sidewalk_issues, axis):
         rec["running_slope_pct"] = round(float(np.median(stretches[:, 2])), 2)
         rec["cross_slope_pct"] = round(float(np.median(stretches[:, 3])), 2)
     rec["slope_stretches"] = stretches.tolist()
-    issues = sidewalk_issues(rec, standard)
-    rec["issues"] = "; ".join(issues)
-    rec["compliant"] = int(not issues)
-    rec["wheelchair"] = "yes" if not issues else (
-        "no" if rec["min_width_m"] < standard.value("wheelchair_passage_min_m") else "limited")
-    return rec
+    return judge_sidewalk(rec, standard, rec["min_width_m"])
 
 
 def stitch_layers(strip_layers, axis, lo_u, tile_m, n_strips, standard):
@@ -383,8 +378,7 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
         return (lambda f: progress(lo + (hi - lo) * f)) if progress else None
 
     try:
-        strips = _split(classified_path, work, tile_m, overlap_m, chunk_points, part(0.0, 0.15))[0]
-        index = [int(os.path.basename(p)[6:11]) for p in strips]  # strip_00012.las
+        strips, _, _, _, _, index = _split(classified_path, work, tile_m, overlap_m, chunk_points, part(0.0, 0.15))
         results = [p[:-4] + ".layers" for p in strips]
         # the tasks get the profile's id or file (a Standard does not pickle, and a Dask
         # worker reads the shipped profiles from its own installation)
