@@ -1,5 +1,7 @@
-"""Shared fixtures: one real QgsApplication per test session, with Processing and the
-Urban Ground provider loaded, and small generated scenes."""
+"""Shared fixtures of the whole suite: one real QgsApplication per test session, with
+Processing and the Urban Ground provider loaded, small generated scenes, test LAS files,
+the CLI and qgis_process in a subprocess, a seeded random generator per test and the
+builders of small synthetic clouds (``grid``, ``wall``) that draw their noise from it."""
 import os
 import shutil
 import subprocess
@@ -119,3 +121,36 @@ def cli():
 def qgis_process():
     """``qgis_process(*args)`` runs scripts/qgis_process in a subprocess."""
     return run_qgis_process
+
+
+@pytest.fixture
+def rng():
+    """A random generator of the test's own, seeded (42): no test's draws depend on which
+    tests ran before it. The ``grid`` and ``wall`` builders of the same test draw from it too."""
+    return np.random.default_rng(42)
+
+
+@pytest.fixture
+def grid(rng):
+    """``grid(x0, x1, y0, y1, step, z=..., noise=...)`` samples the surface z = z(x, y) (flat
+    by default) every *step* m over [x0, x1) x [y0, y1), with normal noise of *noise* m in z
+    from the test's ``rng``; returns the (N, 3) points."""
+    def grid(x0, x1, y0, y1, step, z=lambda x, y: 0 * x, noise=0.002):
+        x, y = np.meshgrid(np.arange(x0, x1, step), np.arange(y0, y1, step), indexing="ij")
+        x, y = x.ravel(), y.ravel()
+        return np.column_stack([x, y, z(x, y) + rng.normal(0, noise, len(x))])
+
+    return grid
+
+
+@pytest.fixture
+def wall(rng):
+    """``wall(x0, x1, y, z0, z1, step, noise=...)`` samples the vertical plane at y = *y* every
+    *step* m over [x0, x1) x [z0, z1), with normal noise of *noise* m in y from the test's
+    ``rng``; returns the (N, 3) points."""
+    def wall(x0, x1, y, z0, z1, step, noise=0.002):
+        x, z = np.meshgrid(np.arange(x0, x1, step), np.arange(z0, z1, step), indexing="ij")
+        x, z = x.ravel(), z.ravel()
+        return np.column_stack([x, y + rng.normal(0, noise, len(x)), z])
+
+    return wall
