@@ -1,8 +1,7 @@
-"""Tests of the pipeline's fragment step, today ``_walk_fragments`` in core/classify/__init__.py
-(it gets a module of its own with a public name under issue 27): walkable fragments behind a
-curb join the sidewalk."""
+"""Tests of core/classify/fragments.py: walkable fragments behind a curb join the sidewalk."""
 import numpy as np
 
+from urban_ground.core.classify.fragments import walk_fragments
 from urban_ground.core.classify.params import ClassifierParams
 
 
@@ -10,7 +9,6 @@ def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     """Between parked cars the sidewalk behind a curb is seen in pieces narrower than the
     passage width: treads to the geometric step, rejected by topology. A piece touching a
     curb, a curb's height above the road, is sidewalk; one at road level is not."""
-    from urban_ground.core.classify import _walk_fragments
 
     rng = np.random.default_rng(3)
 
@@ -31,8 +29,8 @@ def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     feat = {"centroid": np.array([xyz[labels == r].mean(axis=0) for r in range(5)]),
             "area_m2": np.array([60.0, 1.0, 0.75, 0.75, 0.75])}
     frame = (xyz[:, 0], xyz[:, 1], np.tile([1.0, 0.0], (len(xyz), 1)))
-    out, n = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())
+    out, n = walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())
     assert list(out) == ["road", "curb", "sidewalk", "other", "other"] and n == 1
-    off, n_off = _walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
+    off, n_off = walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
                                  ClassifierParams(walk_fragment_behind_curb=False))
     assert list(off) == list(final) and n_off == 0

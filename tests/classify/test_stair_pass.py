@@ -1,18 +1,16 @@
-"""Tests of the pipeline's stair pass, today ``_stairs_from_levels`` and
-``_unclaimed_stair_points`` in core/classify/__init__.py (the stair pass gets a module of its
-own with public names under issue 27): stairs continued up a flight whose top treads are
+"""Tests of core/classify/stair_pass.py: stairs continued up a flight whose top treads are
 unseen, and the stair points no stair claims."""
 import numpy as np
 
 from urban_ground.core import classes as C
 from urban_ground.core.classify.params import ClassifierParams
+from urban_ground.core.classify.stair_pass import find_stairs, unclaimed_stair_points
 
 
 def test_stairs_continue_up_a_flight_whose_top_treads_are_unseen():
     """A far flight seen from below: the faces of its top three risers, none of their
     treads. The height map stops at the last tread it saw; the step profile fitted over
     the height-map stair and the points around it carries its risers on (stair_continuation)."""
-    from urban_ground.core.classify import _stairs_from_levels
 
     rng = np.random.default_rng(5)
     pts, codes = [], []
@@ -40,7 +38,7 @@ def test_stairs_continue_up_a_flight_whose_top_treads_are_unseen():
     top_faces = (true == C.RISER) & (xyz[:, 2] > 0.47)
     out = {}
     for on in (False, True):
-        c, lab, msg = _stairs_from_levels(xyz, cls, labels, ClassifierParams(stair_continuation=on))
+        c, lab, msg = find_stairs(xyz, cls, labels, ClassifierParams(stair_continuation=on))
         out[on] = c
         assert ("beyond their treads" in msg) == on
     assert (out[False][top_faces] == C.RISER).mean() < 0.5
@@ -53,7 +51,6 @@ def test_unclaimed_stair_points_are_fragments_and_flat_remnants_of_riser_regions
     """Tread or riser points in no region, and a segmentation riser region's remnant that
     lies flat (the floor the region growing joined at the face's corner), are on no stair;
     a stair's own region and a segmentation riser that is still a face keep theirs."""
-    from urban_ground.core.classify import _unclaimed_stair_points
 
     rng = np.random.default_rng(5)
     n = 60
@@ -68,13 +65,13 @@ def test_unclaimed_stair_points_are_fragments_and_flat_remnants_of_riser_regions
     labels = np.repeat([0, 1, 2, -1], [n, n, n, 20]).astype(np.int32)
     cls = np.full(len(xyz), C.RISER, np.uint8)
     cls[-10:] = C.TREAD
-    out = _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)
+    out = unclaimed_stair_points(xyz, cls, labels, 2, 60.0)
     assert not out[labels == 0].any() and not out[labels == 2].any()
     assert out[labels == 1].all() and out[labels == -1].all()
     # a region of other points (its class not riser) is no concern of the stairs
     cls[labels == 1] = C.OTHER
-    assert not _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
+    assert not unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
     # under min_points the remnant's plane is undefined: left as it is
     cls[labels == 1] = C.OTHER
     cls[np.flatnonzero(labels == 1)[:2]] = C.RISER
-    assert not _unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
+    assert not unclaimed_stair_points(xyz, cls, labels, 2, 60.0)[labels == 1].any()
