@@ -2,13 +2,15 @@
 
 Commands print their results to stdout and a one-line message to stderr on a user error
 (exit code 2). Progress goes to stderr. No traceback reaches the user unless
-``URBAN_GROUND_DEBUG=1`` is set.
+``URBAN_GROUND_DEBUG=1`` is set. Each command imports the core modules it runs inside its
+function, so that one command does not load what only another one needs (open3d, Dask).
 """
 import argparse
 import json
 import logging
 import os
 import sys
+import textwrap
 
 __all__ = ["main", "build_parser"]
 
@@ -77,11 +79,10 @@ def _cmd_info(args):
 
 
 def _cmd_classify(args):
-    from .core.classify import PARAM_DOCS, load_params
+    from .core.classify import load_params
 
     if args.help_params:
-        for name, doc in PARAM_DOCS.items():
-            print(f"{name}: {doc}")
+        _print_params()
         return 0
     if not args.input or not args.output:
         from .core.errors import InputError
@@ -105,11 +106,24 @@ def _cmd_classify(args):
     return 0
 
 
+def _print_params():
+    """``classify --help-params``: every parameter's default, unit, range, reason and source."""
+    from .core.classify.params import param_specs
+
+    print("Classifier parameters: set any of them in a JSON or TOML file given with --config "
+          "(name = value, flat or grouped in tables).")
+    for spec in param_specs():
+        facts = "; ".join(fact for fact in (spec.unit, spec.rule()) if fact)
+        print(f"\n{spec.name} = {spec.default_text()}: {spec.label}" + (f" [{facts}]" if facts else ""))
+        print(textwrap.fill(spec.help, width=100, initial_indent="    ", subsequent_indent="    "))
+        print(f"    ({spec.source()})")
+
+
 def _print_counts(counts, n, seconds, output, how=""):
-    from .core import classes as C
+    from .core.classes import CLASS_NAMES
 
     print(f"Classified {n} points{how} in {seconds:.1f} s -> {os.path.abspath(output)}")
-    for code, name in C.CLASS_NAMES.items():
+    for code, name in CLASS_NAMES.items():
         print(f"  {name:9s} {counts[code]:9d}  {100.0 * counts[code] / n:6.2f} %")
 
 
@@ -212,14 +226,9 @@ def _cmd_tile(args):
     return 0
 
 
-def build_parser():
+def _add_sample(sub):
+    """The ``sample`` command and its arguments."""
     from .core.synthetic.scenes import SCENE_KINDS
-
-    parser = argparse.ArgumentParser(
-        prog="python -m urban_ground",
-        description="Urban Ground: accessibility maps from mobile laser scans of streets.")
-    parser.add_argument("-v", "--verbose", action="store_true", help="log details to stderr")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("sample", help="generate a synthetic MLS street scene with ground truth",
                        description="Generate a synthetic mobile-laser-scan street scene: scene.laz, "
@@ -235,7 +244,11 @@ def build_parser():
     p.add_argument("--output-dir", required=True, help="folder for the scene's files (created if missing)")
     p.set_defaults(func=_cmd_sample)
 
-    p = sub.add_parser("classify", help="classify the ground of a street scan (road, sidewalk, curb, tread, riser, ramp)",
+
+def _add_classify(sub):
+    """The ``classify`` command and its arguments."""
+    p = sub.add_parser("classify",
+                       help="classify the ground of a street scan (road, sidewalk, curb, tread, riser, ramp)",
                        description="Classify a LAS/LAZ street scan (Balado et al. 2018 and beyond). Writes every "
                                    "input point with its class in 'classification' and its region in 'region'.")
     p.add_argument("input", nargs="?", help="LAS or LAZ file in a projected CRS (metres)")
@@ -246,7 +259,8 @@ def build_parser():
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists (else it is refused)")
     p.add_argument("--geometry-only", action="store_true",
                    help="skip the topological verification (the paper's ablation, Fig. 16)")
-    p.add_argument("--help-params", action="store_true", help="list every parameter with its default's source")
+    p.add_argument("--help-params", action="store_true",
+                   help="list every parameter with its default, unit, range, reason and source")
     p.add_argument("--tile-m", type=float,
                    help="classify a file of any size in strips this wide (metres; 120 holds about 1.7 M points "
                         "of a street scan): memory is set by the strip, not the file")
@@ -257,6 +271,9 @@ def build_parser():
                                        "default 120, narrower for a scan too dense for the memory)")
     p.set_defaults(func=_cmd_classify)
 
+
+def _add_evaluate(sub):
+    """The ``evaluate`` command and its arguments."""
     p = sub.add_parser("evaluate", help="precision, recall and F1 per class against a reference cloud",
                        description="Score a classified cloud against a reference with the same points "
                                    "(paper Eqs. 2-4, layout of its Tables 5-9) and print a confusion matrix.")
@@ -267,6 +284,9 @@ def build_parser():
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_evaluate)
 
+
+def _add_extract(sub):
+    """The ``extract`` command and its arguments."""
     p = sub.add_parser("extract", help="accessibility layers (curbs, stairs, sidewalks, ramps, roads, barriers) "
                                        "from a classified cloud, to a GeoPackage",
                        description="Measure curbs, stairs, sidewalks and ramps in a classified LAS/LAZ and judge "
@@ -284,6 +304,9 @@ def build_parser():
                                        "(implies strips of --tile-m, default 120)")
     p.set_defaults(func=_cmd_extract)
 
+
+def _add_audit(sub):
+    """The ``audit`` command and its arguments."""
     p = sub.add_parser("audit", help="the whole audit: classify, extract the layers, map the barriers, write "
                                      "the report (one scan or a folder of tiles)",
                        description="Classify a scan (or every LAS/LAZ tile of a folder, merged across tile "
@@ -306,6 +329,9 @@ def build_parser():
                    help="classify a single large scan in strips this wide (metres), memory set by the strip")
     p.set_defaults(func=_cmd_audit)
 
+
+def _add_route(sub):
+    """The ``route`` command and its arguments."""
     p = sub.add_parser("route", help="the route a user profile can take between two points, or what blocks it",
                        description="Shortest route on the accessibility layers (sidewalks, ramps, stairs, "
                                    "road crossings) that a user profile can take; without one, the shortest "
@@ -315,7 +341,8 @@ def build_parser():
     p.add_argument("--from", dest="start", required=True, help="start point X,Y in the layers' CRS")
     p.add_argument("--to", dest="end", required=True, help="end point X,Y in the layers' CRS")
     p.add_argument("--profile", default="wheelchair", choices=["wheelchair", "walking", "custom"],
-                   help="wheelchair: the standard's limits, no steps (default); walking: none; custom: the values below")
+                   help="wheelchair: the standard's limits, no steps (default); walking: none; "
+                        "custom: the values below")
     p.add_argument("--standard", default="iso21542", help="standard profile for the wheelchair limits")
     p.add_argument("--max-kerb-m", type=float, default=0.03, help="custom: highest kerb crossed (m, default 0.03)")
     p.add_argument("--min-width-m", type=float, default=0.8, help="custom: clear width needed (m, default 0.8)")
@@ -325,6 +352,9 @@ def build_parser():
     p.add_argument("--output", required=True, help="GeoPackage for the layers route, blocking, unreachable")
     p.set_defaults(func=_cmd_route)
 
+
+def _add_tile(sub):
+    """The ``tile`` command and its arguments."""
     p = sub.add_parser("tile", help="cut a cloud into overlapping strips (to try the tiled audit)",
                        description="Cut a LAS/LAZ into N strips across its longer side, each reaching "
                                    "--overlap-m into its neighbours; every dimension and the CRS are kept.")
@@ -334,10 +364,24 @@ def build_parser():
     p.add_argument("--overlap-m", type=float, default=2.0, help="overlap with each neighbour, metres (default 2)")
     p.set_defaults(func=_cmd_tile)
 
+
+def _add_info(sub):
+    """The ``info`` command and its arguments."""
     p = sub.add_parser("info", help="describe a LAS/LAZ file (points, format, dimensions, CRS, extent)")
     p.add_argument("input", help="LAS or LAZ file")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_info)
+
+
+def build_parser():
+    """The parser of every command: one ``_add_<command>`` function each."""
+    parser = argparse.ArgumentParser(
+        prog="python -m urban_ground",
+        description="Urban Ground: accessibility maps from mobile laser scans of streets.")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log details to stderr")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for add in (_add_sample, _add_classify, _add_evaluate, _add_extract, _add_audit, _add_route, _add_tile, _add_info):
+        add(sub)
     return parser
 
 

@@ -52,8 +52,25 @@ def test_info_reports_crs_and_dimensions(cli, small_scene):
 def test_sample_into_unwritable_place(tmp_path, cli):
     blocker = tmp_path / "file"
     blocker.write_text("")
-    _assert_user_error(cli("sample", "--length-m", "20", "--output-dir", blocker / "sub"), "Cannot create output folder")
+    _assert_user_error(cli("sample", "--length-m", "20", "--output-dir", blocker / "sub"),
+                       "Cannot create output folder")
 
 
 def test_bad_parameter_value(tmp_path, cli):
     _assert_user_error(cli("sample", "--length-m", "5", "--output-dir", tmp_path), "out of range")
+
+
+def test_help_params_lists_every_parameter_from_its_metadata(cli):
+    import dataclasses
+
+    from urban_ground.core.classify.params import ClassifierParams, param_spec
+
+    result = cli("classify", "--help-params")
+    assert result.returncode == 0, result.stderr
+    for field in dataclasses.fields(ClassifierParams):
+        spec = param_spec(field.name)
+        assert f"\n{field.name} = {spec.default_text()}: {spec.label}" in result.stdout
+        if spec.rule():
+            assert spec.rule() in result.stdout
+    assert "1 <= min_region_points <= 1000000" in result.stdout
+    assert "0 < variance_threshold < 1" in result.stdout
