@@ -5,7 +5,7 @@ time, so the QGIS-free pipeline in :mod:`urban_ground.core` stays importable wit
 """
 
 
-def classFactory(iface):  # noqa: N802 (QGIS's name)
+def classFactory(iface):
     """Return the plugin instance QGIS asks for; *iface* is None in qgis_process."""
     from .plugin.main import UrbanGroundPlugin
 

@@ -1,7 +1,12 @@
 """The plugin object: registers the Processing provider in desktop QGIS and qgis_process."""
 from qgis.core import Qgis, QgsApplication, QgsMessageLog
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
+from qgis.PyQt.QtWidgets import QAction
 
 from ..core.deps import install_hint, missing_dependencies
+from ..processing.assets import ICON_PATH
+from ..processing.provider import UrbanGroundProvider
 
 __all__ = ["UrbanGroundPlugin"]
 
@@ -20,15 +25,13 @@ class UrbanGroundPlugin:
         self.actions = []
         self.toolbar = None
 
-    def initProcessing(self):  # noqa: N802 (QGIS's name)
+    def initProcessing(self):
         if self.provider is not None:
             return
-        from ..processing.provider import UrbanGroundProvider
-
         self.provider = UrbanGroundProvider()
         QgsApplication.processingRegistry().addProvider(self.provider)
 
-    def initGui(self):  # noqa: N802
+    def initGui(self):
         self.initProcessing()
         if self.iface is not None:
             self._add_actions()
@@ -40,12 +43,6 @@ class UrbanGroundPlugin:
                 self.iface.messageBar().pushMessage(LOG_TAG, message, Qgis.MessageLevel.Warning, 0)
 
     def _add_actions(self):
-        from qgis.PyQt.QtCore import QCoreApplication
-        from qgis.PyQt.QtGui import QIcon
-        from qgis.PyQt.QtWidgets import QAction
-
-        from ..processing.provider import ICON_PATH
-
         def tr(text):
             return QCoreApplication.translate("UrbanGroundPlugin", text)
 

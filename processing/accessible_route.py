@@ -1,10 +1,17 @@
 """urbanground:accessibleroute: the route a user profile can take, or what blocks it."""
-from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingOutputNumber, QgsProcessingOutputString,
-                       QgsProcessingParameterBoolean, QgsProcessingParameterDefinition, QgsProcessingParameterEnum,
-                       QgsProcessingParameterFeatureSink, QgsProcessingParameterFile, QgsProcessingParameterNumber,
-                       QgsProcessingParameterPoint)
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsProcessingOutputNumber,
+    QgsProcessingOutputString,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPoint,
+)
 
-from .base import UrbanGroundAlgorithm, core_call
+from .base import UrbanGroundAlgorithm, advanced, core_call
 from .sinks import SINK_TYPES, WKB_TYPES, sink_records
 
 __all__ = ["AccessibleRouteAlgorithm"]
@@ -23,16 +30,24 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
     MAX_SLOPE_PCT = "MAX_SLOPE_PCT"
     STEPS_ALLOWED = "STEPS_ALLOWED"
     CELL_M = "CELL_M"
+    ROUTE = "ROUTE"
+    BLOCKING = "BLOCKING"
+    UNREACHABLE = "UNREACHABLE"
+    FOUND = "FOUND"
+    LENGTH_M = "LENGTH_M"
+    MESSAGE = "MESSAGE"
+    #: sink parameter key -> the network's layer written into it
+    SINK_LAYERS = {ROUTE: "route", BLOCKING: "blocking", UNREACHABLE: "unreachable"}
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "shapely", "networkx")
 
     def name(self):
         return "accessibleroute"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Accessible route")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "The shortest route between two points that a user can take on the accessibility layers "
             "(the GeoPackage of 'Extract accessibility layers' or of the audit), or, when there is none, "
@@ -45,7 +60,9 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
             "uses the four values below.\n"
             "Also outputs the places the profile cannot reach from the street (the road).")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
+        if self.missing_packages():  # the standards' names live in core, which needs numpy
+            return
         from ..core.features.standards import STANDARD_IDS
 
         self.addParameter(QgsProcessingParameterFile(
@@ -60,27 +77,26 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
                                               options=list(STANDARD_IDS), defaultValue=STANDARD_IDS[0])
         standard.setUsesStaticStrings(True)
         self.addParameter(standard)
-        Double = QgsProcessingParameterNumber.Type.Double
+        double = QgsProcessingParameterNumber.Type.Double
         self.addParameter(QgsProcessingParameterNumber(
-            self.MAX_KERB_M, self.tr("Custom: highest kerb the user can cross (m)"), Double, 0.03, minValue=0))
+            self.MAX_KERB_M, self.tr("Custom: highest kerb the user can cross (m)"), double, 0.03, minValue=0))
         self.addParameter(QgsProcessingParameterNumber(
-            self.MIN_WIDTH_M, self.tr("Custom: narrowest clear width needed (m)"), Double, 0.8, minValue=0))
+            self.MIN_WIDTH_M, self.tr("Custom: narrowest clear width needed (m)"), double, 0.8, minValue=0))
         self.addParameter(QgsProcessingParameterNumber(
-            self.MAX_SLOPE_PCT, self.tr("Custom: steepest running slope (%)"), Double, 8.33, minValue=0))
+            self.MAX_SLOPE_PCT, self.tr("Custom: steepest running slope (%)"), double, 8.33, minValue=0))
         self.addParameter(QgsProcessingParameterBoolean(
             self.STEPS_ALLOWED, self.tr("Custom: steps allowed"), defaultValue=False))
-        cell = QgsProcessingParameterNumber(self.CELL_M, self.tr("Network cell size (m)"), Double, 0.5,
-                                            minValue=0.1, maxValue=5)
-        cell.setFlags(cell.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-        self.addParameter(cell)
-        for key, label, gtype in (("ROUTE", "Route", "LineString"), ("BLOCKING", "Barriers on the route", "Point"),
-                                  ("UNREACHABLE", "Places unreachable from the street", "Polygon")):
-            self.addParameter(QgsProcessingParameterFeatureSink(key, self.tr(label), type=SINK_TYPES[gtype]))
-        self.addOutput(QgsProcessingOutputNumber("FOUND", self.tr("1 when the profile can take the route")))
-        self.addOutput(QgsProcessingOutputNumber("LENGTH_M", self.tr("Route length (m)")))
-        self.addOutput(QgsProcessingOutputString("MESSAGE", self.tr("What blocks the route")))
+        self.addParameter(advanced(QgsProcessingParameterNumber(
+            self.CELL_M, self.tr("Network cell size (m)"), double, 0.5, minValue=0.1, maxValue=5)))
+        for key, label, gtype in ((self.ROUTE, self.tr("Route"), "LineString"),
+                                  (self.BLOCKING, self.tr("Barriers on the route"), "Point"),
+                                  (self.UNREACHABLE, self.tr("Places unreachable from the street"), "Polygon")):
+            self.addParameter(QgsProcessingParameterFeatureSink(key, label, type=SINK_TYPES[gtype]))
+        self.addOutput(QgsProcessingOutputNumber(self.FOUND, self.tr("1 when the profile can take the route")))
+        self.addOutput(QgsProcessingOutputNumber(self.LENGTH_M, self.tr("Route length (m)")))
+        self.addOutput(QgsProcessingOutputString(self.MESSAGE, self.tr("What blocks the route")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.io.vector import read_gpkg
         from ..core.network import ROUTE_LAYERS, Profile, accessible_route
 
@@ -98,20 +114,20 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
             min_width_m=self.parameterAsDouble(parameters, self.MIN_WIDTH_M, context),
             max_slope_pct=self.parameterAsDouble(parameters, self.MAX_SLOPE_PCT, context),
             steps_allowed=self.parameterAsBoolean(parameters, self.STEPS_ALLOWED, context))
-        feedback.pushInfo(self.tr(f"Profile: {profile}"))
+        feedback.pushInfo(self.tr("Profile: {0}").format(profile))
         feedback.setProgress(10)
         out = core_call(accessible_route, layers, points[0], points[1], profile,
                         self.parameterAsDouble(parameters, self.CELL_M, context))
         feedback.setProgress(80)
         results = {}
-        for key, layer in (("ROUTE", "route"), ("BLOCKING", "blocking"), ("UNREACHABLE", "unreachable")):
+        for key, layer in self.SINK_LAYERS.items():
             gtype, fields = ROUTE_LAYERS[layer]
-            results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs,
-                                               out[layer], gtype)
+            results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs, out[layer],
+                                        gtype)
         res = out["result"]
         if res["found"]:
-            feedback.pushInfo(self.tr(f"Route found: {res['length_m']:.1f} m"))
+            feedback.pushInfo(self.tr("Route found: {0:.1f} m").format(res["length_m"]))
         else:
             feedback.pushWarning(res["message"])
-        results.update({"FOUND": int(res["found"]), "LENGTH_M": res["length_m"], "MESSAGE": res["message"]})
+        results.update({self.FOUND: int(res["found"]), self.LENGTH_M: res["length_m"], self.MESSAGE: res["message"]})
         return results

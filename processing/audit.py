@@ -1,15 +1,29 @@
 """urbanground:audit: scan (or folder of tiles) -> classes -> layers -> barrier map -> report."""
 import os
 
-from qgis.core import (QgsApplication, QgsProcessingMultiStepFeedback,
-                       QgsProcessingOutputFile, QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
-                       QgsProcessingParameterEnum, QgsProcessingParameterFile,
-                       QgsProcessingParameterFolderDestination)
+from qgis.core import (
+    QgsApplication,
+    QgsProcessingMultiStepFeedback,
+    QgsProcessingOutputFile,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFolderDestination,
+)
 
-from .base import (UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters,
-                   worker_parameter)
+from .base import (
+    UrbanGroundAlgorithm,
+    advanced,
+    core_call,
+    progress_callback,
+    read_strip_parameters,
+    strip_parameters,
+    worker_parameter,
+)
 
 __all__ = ["AuditAlgorithm", "load_audit_layers"]
+
 
 def load_audit_layers(project, paths, group_name):
     """Add the audit's layers to *project* in a new group *group_name* (top of the tree),
@@ -40,6 +54,14 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
     SCHEDULER = "SCHEDULER"
     SEPARATE_PROCESS = "SEPARATE_PROCESS"
     OUTPUT_DIR = "OUTPUT_DIR"
+    CLASSIFIED = "CLASSIFIED"
+    GPKG = "GPKG"
+    REPORT = "REPORT"
+    REPORT_PDF = "REPORT_PDF"
+    MAP = "MAP"
+    BARRIERS = "BARRIERS"
+    STAIRS = "STAIRS"
+    CURB_M = "CURB_M"
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "open3d", "shapely", "networkx")
 
@@ -50,10 +72,10 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
     def name(self):
         return "audit"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Accessibility audit (scan to barrier map and report)")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "The whole audit in one run: classifies the scan (or every LAS/LAZ tile of a folder, merged "
             "across tile borders), extracts the accessibility layers (curbs, stairs, steps, sidewalks, ramps, "
@@ -71,7 +93,9 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             "A single scan is classified in a separate Python process by default (advanced): a crash of a "
             "native library there fails the algorithm with a message, leaves no output and keeps QGIS running.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
+        if self.missing_packages():  # the standards' names live in core, which needs numpy
+            return
         from ..core.features.standards import STANDARD_IDS
 
         las_filter = "LAS/LAZ (*.las *.laz *.LAS *.LAZ)"
@@ -88,7 +112,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             defaultValue=STANDARD_IDS[0])
         standard.setUsesStaticStrings(True)  # --STANDARD=ada2010 in qgis_process and models
         self.addParameter(standard)
-        advanced = [
+        advanced_params = [
             QgsProcessingParameterFile(self.STANDARD_FILE, self.tr("Own standard profile (JSON; overrides the "
                                                                    "choice above)"), optional=True,
                                        fileFilter="JSON (*.json)"),
@@ -102,20 +126,18 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
                                           defaultValue=True),
         ] + strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER) + [
             worker_parameter(self, self.SEPARATE_PROCESS)]
-        from qgis.core import QgsProcessingParameterDefinition
-
-        for param in advanced:
-            param.setFlags(param.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-            self.addParameter(param)
+        for param in advanced_params:
+            self.addParameter(advanced(param))
         self.addParameter(QgsProcessingParameterFolderDestination(self.OUTPUT_DIR, self.tr("Output folder")))
-        for key, label in (("CLASSIFIED", "Classified point cloud"), ("GPKG", "Accessibility layers"),
-                           ("REPORT", "Report (HTML)"), ("REPORT_PDF", "Report (PDF)"), ("MAP", "Barrier map")):
-            self.addOutput(QgsProcessingOutputFile(key, self.tr(label)))
-        for key, label in (("BARRIERS", "Number of barriers"), ("STAIRS", "Number of staircases"),
-                           ("CURB_M", "Curb length (m)")):
-            self.addOutput(QgsProcessingOutputNumber(key, self.tr(label)))
+        for key, label in ((self.CLASSIFIED, self.tr("Classified point cloud")),
+                           (self.GPKG, self.tr("Accessibility layers")), (self.REPORT, self.tr("Report (HTML)")),
+                           (self.REPORT_PDF, self.tr("Report (PDF)")), (self.MAP, self.tr("Barrier map"))):
+            self.addOutput(QgsProcessingOutputFile(key, label))
+        for key, label in ((self.BARRIERS, self.tr("Number of barriers")),
+                           (self.STAIRS, self.tr("Number of staircases")), (self.CURB_M, self.tr("Curb length (m)"))):
+            self.addOutput(QgsProcessingOutputNumber(key, label))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.audit import AUDIT_STAGES, audit_inputs, run_audit
         from ..core.classify import load_params
         from ..core.features.standards import STANDARD_IDS
@@ -133,7 +155,8 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
         if trajectory is None:
             feedback.pushWarning(self.tr("No trajectory given: the road is found from the scan alone."))
         if len(inputs) > 1:
-            feedback.pushInfo(self.tr(f"{len(inputs)} tiles: {', '.join(os.path.basename(p) for p in inputs)}"))
+            feedback.pushInfo(self.tr("{0} tiles: {1}").format(len(inputs),
+                                                              ", ".join(os.path.basename(p) for p in inputs)))
 
         from .audit_render import export_pdf, render_maps
 
@@ -142,7 +165,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
 
         def on_stage(name):
             multi.setCurrentStep(stages.index(name))
-            feedback.pushInfo(self.tr(f"Stage {stages.index(name) + 1}/{len(stages)}: {name}"))
+            feedback.pushInfo(self.tr("Stage {0}/{1}: {2}").format(stages.index(name) + 1, len(stages), name))
 
         result = core_call(run_audit, inputs, output_dir, trajectory=trajectory, standard=standard, params=params,
                            reference=reference, render_maps=render_maps, export_pdf=export_pdf if want_pdf else None,
@@ -152,21 +175,21 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
         for msg in result.messages:
             feedback.pushInfo(msg)
         s = result.summary
-        feedback.pushInfo(self.tr(f"{s['barriers']} barriers, {s['stairs']} staircases, "
-                                  f"{1000 * s['curb_km']:.0f} m of curb; report: {result.paths['report']}"))
+        feedback.pushInfo(self.tr("{0} barriers, {1} staircases, {2:.0f} m of curb; report: {3}").format(
+            s["barriers"], s["stairs"], 1000 * s["curb_km"], result.paths["report"]))
         if self.parameterAsBoolean(parameters, self.LOAD_LAYERS, context) and \
                 QgsApplication.instance().platform() != "qgis_process":
             self._to_load = (result.paths, f"Urban Ground — {s['scan']}")
-        return {self.OUTPUT_DIR: result.output_dir, "CLASSIFIED": result.paths["classified"],
-                "GPKG": result.paths["gpkg"], "REPORT": result.paths["report"],
-                "REPORT_PDF": result.paths.get("pdf"), "MAP": result.paths.get("map"),
-                "BARRIERS": s["barriers"], "STAIRS": s["stairs"], "CURB_M": round(1000 * s["curb_km"], 1)}
+        return {self.OUTPUT_DIR: result.output_dir, self.CLASSIFIED: result.paths["classified"],
+                self.GPKG: result.paths["gpkg"], self.REPORT: result.paths["report"],
+                self.REPORT_PDF: result.paths.get("pdf"), self.MAP: result.paths.get("map"),
+                self.BARRIERS: s["barriers"], self.STAIRS: s["stairs"], self.CURB_M: round(1000 * s["curb_km"], 1)}
 
-    def postProcessAlgorithm(self, context, feedback):  # noqa: N802
+    def postProcessAlgorithm(self, context, feedback):
         # main thread: the project may be touched here, not in processAlgorithm
         if self._to_load is not None and context.project() is not None:
             paths, group = self._to_load
             load_audit_layers(context.project(), paths, group)
-            feedback.pushInfo(self.tr(f"Layers loaded in the group '{group}'."))
+            feedback.pushInfo(self.tr("Layers loaded in the group '{0}'.").format(group))
         self._to_load = None
         return {}

@@ -3,16 +3,34 @@
 Both run inside the algorithm's thread on layers made there (never the user's project):
 a private QgsProject holds the outputs with the plugin's styles.
 """
-from qgis.core import (QgsFeature, QgsField, QgsFields, QgsLayoutExporter, QgsLayoutFrame,
-                       QgsLayoutItemAttributeTable, QgsLayoutItemLabel, QgsLayoutItemLegend, QgsLayoutItemMap,
-                       QgsLayoutItemPage, QgsLayoutItemScaleBar, QgsLayoutMultiFrame, QgsLayoutPoint, QgsLayoutSize,
-                       QgsLegendStyle, QgsMapRendererCustomPainterJob, QgsMapSettings, QgsPrintLayout, QgsProject,
-                       QgsRectangle, QgsUnitTypes, QgsVectorLayer)
+from qgis.core import (
+    QgsFeature,
+    QgsField,
+    QgsFields,
+    QgsLayoutExporter,
+    QgsLayoutFrame,
+    QgsLayoutItemAttributeTable,
+    QgsLayoutItemLabel,
+    QgsLayoutItemLegend,
+    QgsLayoutItemMap,
+    QgsLayoutItemPage,
+    QgsLayoutItemScaleBar,
+    QgsLayoutMultiFrame,
+    QgsLayoutPoint,
+    QgsLayoutSize,
+    QgsLegendStyle,
+    QgsMapRendererCustomPainterJob,
+    QgsMapSettings,
+    QgsPrintLayout,
+    QgsProject,
+    QgsRectangle,
+    QgsUnitTypes,
+    QgsVectorLayer,
+)
 from qgis.PyQt.QtCore import QBuffer, QByteArray, QIODevice, QSize, Qt, QVariant
 from qgis.PyQt.QtGui import QColor, QFont, QImage, QPainter
 
-from .layer_styles import VECTOR_ORDER as _VECTOR_ORDER
-from .layer_styles import audit_layers
+from .layer_styles import VECTOR_ORDER, audit_layers
 
 __all__ = ["AuditLayers", "render_maps", "export_pdf", "MAP_CAPTIONS"]
 
@@ -89,7 +107,7 @@ def render_maps(staging, paths, records):
         crs = layers.project.crs()
         extent = layers.extent()
         return {MAP_CAPTIONS[0]: _render(layers, ("classes", "barriers"), extent, crs),
-                MAP_CAPTIONS[1]: _render(layers, ("classes",) + _VECTOR_ORDER, extent, crs, opacity=0.45)}
+                MAP_CAPTIONS[1]: _render(layers, ("classes",) + VECTOR_ORDER, extent, crs, opacity=0.45)}
     finally:
         layers.close()
 
@@ -168,7 +186,8 @@ def export_pdf(staging, paths, summary, pdf_path):
             f"Standard: {s['standard_name']}",
             f"Points: {s['points']:,}" + (f" in {s['tiles']} tiles" if s["tiles"] > 1 else ""),
             f"Curb: {1000 * s['curb_km']:.0f} m (raised {1000 * s['curb_km_by_kerb']['raised']:.0f} m, "
-            f"lowered {1000 * s['curb_km_by_kerb']['lowered']:.0f} m, flush {1000 * s['curb_km_by_kerb']['flush']:.0f} m)",
+            f"lowered {1000 * s['curb_km_by_kerb']['lowered']:.0f} m, "
+            f"flush {1000 * s['curb_km_by_kerb']['flush']:.0f} m)",
             f"Sidewalk: {s['sidewalk_area_m2']:.0f} m² in {s['sidewalks']} areas "
             f"({s['sidewalks_compliant']} compliant)",
             f"Staircases: {s['stairs']} ({s['stairs_compliant']} compliant)",
@@ -177,7 +196,7 @@ def export_pdf(staging, paths, summary, pdf_path):
         ] + [f"  {b['reason']} ({b['severity']}): {b['count']}" for b in s["barriers_by_reason_severity"]]),
             187, 22, 100, 55, size=9)
         map_item = QgsLayoutItemMap(layout)
-        map_item.setLayers(layers.stack(("classes",) + _VECTOR_ORDER))
+        map_item.setLayers(layers.stack(("classes",) + VECTOR_ORDER))
         map_item.setCrs(layers.project.crs())
         layout.addLayoutItem(map_item)
         map_item.attemptMove(QgsLayoutPoint(10, 22, QgsUnitTypes.LayoutUnit.LayoutMillimeters))

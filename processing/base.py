@@ -1,13 +1,26 @@
-"""A small base class shared by the Urban Ground algorithms."""
-from qgis.core import QgsProcessingAlgorithm, QgsProcessingException
+"""A small base class shared by the Urban Ground algorithms, and the parameters several of
+them declare alike (strips, the worker process, the classifier's settings).
+
+Core modules are imported inside the functions that need them: the provider must load,
+and every algorithm's ``canExecute()`` must say what to install, when numpy, laspy or
+open3d is missing.
+"""
+from qgis.core import (
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.deps import install_hint, missing_dependencies
-from .provider import ICON_PATH
+from .assets import ICON_PATH
 
-__all__ = ["UrbanGroundAlgorithm", "core_call", "progress_callback", "strip_parameters",
-           "read_strip_parameters", "worker_parameter"]
+__all__ = ["UrbanGroundAlgorithm", "core_call", "progress_callback", "advanced", "strip_parameters",
+           "read_strip_parameters", "worker_parameter", "classifier_parameters", "read_classifier_parameters"]
 
 
 class UrbanGroundAlgorithm(QgsProcessingAlgorithm):
@@ -25,20 +38,29 @@ class UrbanGroundAlgorithm(QgsProcessingAlgorithm):
     def group(self):
         return self.tr(self.GROUP[1])
 
-    def groupId(self):  # noqa: N802
+    def groupId(self):
         return self.GROUP[0]
 
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)
 
-    def createInstance(self):  # noqa: N802
+    def createInstance(self):
         return type(self)()
 
     def icon(self):
         return QIcon(ICON_PATH)
 
-    def canExecute(self):  # noqa: N802
-        missing = missing_dependencies(self.REQUIRES)
+    def missing_packages(self):
+        """The packages of :attr:`REQUIRES` that are not installed (import names).
+
+        ``initAlgorithm`` declares the parameters that need core modules only when this
+        is empty: without numpy the core cannot be imported, and ``canExecute()`` then
+        tells the user what to install.
+        """
+        return missing_dependencies(self.REQUIRES)
+
+    def canExecute(self):
+        missing = self.missing_packages()
         if missing:
             return False, install_hint(missing)
         return True, ""
@@ -79,19 +101,21 @@ def core_call(func, *args, **kwargs):
     raise QgsProcessingException(message)
 
 
+def advanced(param):
+    """*param* with the advanced flag set (shown under "Advanced parameters")."""
+    param.setFlags(param.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+    return param
+
+
 def strip_parameters(alg, strip_key, scheduler_key):
     """The two advanced parameters for large files: strip width (m) and a Dask scheduler."""
-    from qgis.core import QgsProcessingParameterDefinition, QgsProcessingParameterNumber, QgsProcessingParameterString
-
     width = QgsProcessingParameterNumber(strip_key, alg.tr("Strip width for large files (m; 0: the whole file "
                                                            "at once)"),
                                          type=QgsProcessingParameterNumber.Type.Double, defaultValue=0.0,
                                          minValue=0.0)
     scheduler = QgsProcessingParameterString(scheduler_key, alg.tr("Dask scheduler address (tcp://host:8786)"),
                                              optional=True)
-    for p in (width, scheduler):
-        p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-    return [width, scheduler]
+    return [advanced(width), advanced(scheduler)]
 
 
 def read_strip_parameters(alg, parameters, context, strip_key, scheduler_key):
@@ -107,9 +131,66 @@ def read_strip_parameters(alg, parameters, context, strip_key, scheduler_key):
 
 def worker_parameter(alg, key):
     """Advanced switch: run the classification in a separate process (on by default)."""
-    from qgis.core import QgsProcessingParameterBoolean, QgsProcessingParameterDefinition
+    return advanced(QgsProcessingParameterBoolean(key, alg.tr("Classify in a separate process (a crash of a "
+                                                               "native library then cannot close QGIS)"),
+                                                   defaultValue=True))
 
-    p = QgsProcessingParameterBoolean(key, alg.tr("Classify in a separate process (a crash of a native "
-                                                  "library then cannot close QGIS)"), defaultValue=True)
-    p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-    return p
+
+def classifier_parameters(alg, fields):
+    """Advanced parameters for classifier settings, described by their ``ClassifierParams`` fields.
+
+    Label, unit, default, range and help all come from the field's metadata
+    (:func:`urban_ground.core.classify.params.param_specs`), the one place they are written.
+    A dialog takes only inclusive numeric bounds: a bound the field excludes, or one set by
+    another parameter, is refused when the run validates the parameters.
+
+    Parameters
+    ----------
+    alg : UrbanGroundAlgorithm
+        The algorithm (for translation).
+    fields : dict of str to str
+        Processing parameter key -> ``ClassifierParams`` field name.
+
+    Returns
+    -------
+    list of QgsProcessingParameterDefinition
+    """
+    from ..core.classify.params import param_spec  # the classify package needs numpy: not at module level
+
+    params = []
+    for key, name in fields.items():
+        spec = param_spec(name)
+        if spec.type is bool:
+            param = QgsProcessingParameterBoolean(key, alg.tr(spec.title()), defaultValue=spec.default)
+        else:
+            kind = (QgsProcessingParameterNumber.Type.Integer if spec.type is int
+                    else QgsProcessingParameterNumber.Type.Double)
+            bounds = {arg: value for arg, value in (("minValue", spec.minimum), ("maxValue", spec.maximum))
+                      if value is not None}
+            param = QgsProcessingParameterNumber(key, alg.tr(spec.title()), type=kind, defaultValue=spec.default,
+                                                 **bounds)
+        rule = spec.rule()
+        param.setHelp(alg.tr(spec.help) + ("" if rule is None else " " + alg.tr("Range: {0}.").format(rule)))
+        params.append(advanced(param))
+    return params
+
+
+def read_classifier_parameters(alg, parameters, context, fields):
+    """The classifier settings of :func:`classifier_parameters` that differ from their defaults.
+
+    Returns
+    -------
+    dict of str to bool, int or float
+        ``ClassifierParams`` field name -> value, for ``load_params(config, **overrides)``.
+    """
+    from ..core.classify.params import param_spec  # the classify package needs numpy: not at module level
+
+    overrides = {}
+    for key, name in fields.items():
+        spec = param_spec(name)
+        read = (alg.parameterAsBoolean if spec.type is bool else
+                alg.parameterAsInt if spec.type is int else alg.parameterAsDouble)
+        value = read(parameters, key, context)
+        if value != spec.default:
+            overrides[name] = value
+    return overrides

@@ -1,40 +1,28 @@
 """urbanground:classify: classify the ground of a street scan."""
 import os
 
-from qgis.core import (QgsProcessing, QgsProcessingException, QgsProcessingOutputNumber,
-                       QgsProcessingParameterBoolean, QgsProcessingParameterDefinition,
-                       QgsProcessingParameterFeatureSource, QgsProcessingParameterFile,
-                       QgsProcessingParameterFileDestination, QgsProcessingParameterNumber)
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+)
 
-from .base import (UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters,
-                   worker_parameter)
+from .base import (
+    UrbanGroundAlgorithm,
+    advanced,
+    classifier_parameters,
+    core_call,
+    progress_callback,
+    read_classifier_parameters,
+    read_strip_parameters,
+    strip_parameters,
+    worker_parameter,
+)
 
 __all__ = ["ClassifyAlgorithm"]
-
-# (parameter key, ClassifierParams field, label, type, min, max); defaults come from core
-_ADVANCED = (
-    ("K_NORMALS", "k_normals", "Neighbours for normals, k (paper: 50)", "int", 3, 500),
-    ("SEGMENT_ANGLE", "segment_normal_threshold_rad", "Segmentation normal threshold (rad; paper: 0.5)", "float", 0.01, 1.5),
-    ("SEGMENT_DISTANCE", "segment_distance_m", "Segmentation distance to the seed plane (m; paper: 0.2)", "float", 0.01, 5),
-    ("MIN_REGION_POINTS", "min_region_points", "Minimum points of a region (paper: 25)", "int", 1, 100000),
-    ("SPLIT_RADIUS", "split_radius_m", "Split radius (m; paper: 0.1)", "float", 0.01, 5),
-    ("MERGE_ANGLE", "merge_normal_threshold_rad", "Merge normal threshold (rad; paper: 0.2)", "float", 0.01, 1.5),
-    ("STEP_HEIGHT", "max_step_height_m", "Maximum height of a curb or riser (m; paper: 0.25)", "float", 0.01, 2),
-    ("PASSAGE_WIDTH", "passage_width_m", "Passage width: narrower horizontal regions are treads (m; paper: 1.2)", "float", 0.1, 20),
-    ("K_VARIANCE", "k_variance", "Neighbours for the road-sidewalk normal variance (paper: 100)", "int", 3, 1000),
-    ("VARIANCE_THRESHOLD", "variance_threshold", "Normal variance threshold (paper: 0.0005)", "float", 1e-7, 0.5),
-    ("MIN_CURB_HEIGHT", "min_curb_height_m", "Smallest curb found by height profiles (m)", "float", 0.005, 0.3),
-    ("STAIR_RISER_MIN", "stair_riser_min_m", "Lowest riser found in the stair height map (m)", "float", 0.04, 0.5),
-    ("STAIR_RISER_MAX", "stair_riser_max_m", "Highest riser found in the stair height map (m)", "float", 0.05, 1),
-)
-_SWITCHES = (
-    ("TOPOLOGY", "topology", "Topological verification against the graph library (off: geometry only, the paper's ablation)"),
-    ("CURB_PROFILES", "curb_profiles", "Find curbs from height profiles across the trajectory (beyond the paper)"),
-    ("ADAPT_DENSITY", "adapt_to_density", "Adapt radii to the local point density (beyond the paper)"),
-    ("DETECT_RAMPS", "detect_ramps", "Find ramps between levels (class 68, beyond the paper)"),
-    ("DETECT_STAIRS", "detect_stairs", "Find stairs in a height map of the ground (beyond the paper)"),
-    ("TREE_PITS", "tree_pits", "Set tree grates around trunks apart from the sidewalk, as other (beyond the paper)"),
-)
 
 
 class ClassifyAlgorithm(UrbanGroundAlgorithm):
@@ -46,16 +34,47 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
     SCHEDULER = "SCHEDULER"
     SEPARATE_PROCESS = "SEPARATE_PROCESS"
     OUTPUT = "OUTPUT"
+    POINT_COUNT = "POINT_COUNT"
+    # classifier settings (advanced); label, range and help come from the ClassifierParams field
+    TOPOLOGY = "TOPOLOGY"
+    CURB_PROFILES = "CURB_PROFILES"
+    ADAPT_DENSITY = "ADAPT_DENSITY"
+    DETECT_RAMPS = "DETECT_RAMPS"
+    DETECT_STAIRS = "DETECT_STAIRS"
+    TREE_PITS = "TREE_PITS"
+    K_NORMALS = "K_NORMALS"
+    SEGMENT_ANGLE = "SEGMENT_ANGLE"
+    SEGMENT_DISTANCE = "SEGMENT_DISTANCE"
+    MIN_REGION_POINTS = "MIN_REGION_POINTS"
+    SPLIT_RADIUS = "SPLIT_RADIUS"
+    MERGE_ANGLE = "MERGE_ANGLE"
+    STEP_HEIGHT = "STEP_HEIGHT"
+    PASSAGE_WIDTH = "PASSAGE_WIDTH"
+    K_VARIANCE = "K_VARIANCE"
+    VARIANCE_THRESHOLD = "VARIANCE_THRESHOLD"
+    MIN_CURB_HEIGHT = "MIN_CURB_HEIGHT"
+    STAIR_RISER_MIN = "STAIR_RISER_MIN"
+    STAIR_RISER_MAX = "STAIR_RISER_MAX"
+    #: parameter key -> ClassifierParams field, in the dialog's order
+    CLASSIFIER_FIELDS = {
+        TOPOLOGY: "topology", CURB_PROFILES: "curb_profiles", ADAPT_DENSITY: "adapt_to_density",
+        DETECT_RAMPS: "detect_ramps", DETECT_STAIRS: "detect_stairs", TREE_PITS: "tree_pits",
+        K_NORMALS: "k_normals", SEGMENT_ANGLE: "segment_normal_threshold_rad", SEGMENT_DISTANCE: "segment_distance_m",
+        MIN_REGION_POINTS: "min_region_points", SPLIT_RADIUS: "split_radius_m",
+        MERGE_ANGLE: "merge_normal_threshold_rad", STEP_HEIGHT: "max_step_height_m", PASSAGE_WIDTH: "passage_width_m",
+        K_VARIANCE: "k_variance", VARIANCE_THRESHOLD: "variance_threshold", MIN_CURB_HEIGHT: "min_curb_height_m",
+        STAIR_RISER_MIN: "stair_riser_min_m", STAIR_RISER_MAX: "stair_riser_max_m",
+    }
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy",)
     GROUP = ("classification", "Classification")
 
     def name(self):
         return "classify"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Classify urban ground")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "Classifies the ground of a mobile laser scan of a street into road (11), sidewalk (64), "
             "curb (65), stair tread (66), stair riser (67), ramp (68) and other (1), following Balado et "
@@ -81,10 +100,7 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
             "crashes there, the algorithm fails with a message, the partial output is removed and QGIS keeps "
             "running.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
-        from ..core.classify.params import ClassifierParams
-
-        defaults = ClassifierParams()
+    def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterFile(
             self.INPUT, self.tr("Point cloud (LAS/LAZ)"), fileFilter="LAS/LAZ (*.las *.laz *.LAS *.LAZ)"))
         self.addParameter(QgsProcessingParameterFile(
@@ -93,46 +109,27 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             self.TRAJECTORY_LAYER, self.tr("Trajectory (point or line layer)"), optional=True,
             types=[QgsProcessing.SourceType.TypeVectorPoint, QgsProcessing.SourceType.TypeVectorLine]))
-        for key, field, label in _SWITCHES:
-            p = QgsProcessingParameterBoolean(key, self.tr(label), defaultValue=getattr(defaults, field))
-            p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-            self.addParameter(p)
-        for key, field, label, kind, lo, hi in _ADVANCED:
-            num = (QgsProcessingParameterNumber.Type.Integer if kind == "int"
-                   else QgsProcessingParameterNumber.Type.Double)
-            p = QgsProcessingParameterNumber(key, self.tr(label), type=num, defaultValue=getattr(defaults, field),
-                                             minValue=lo, maxValue=hi)
-            p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-            self.addParameter(p)
-        p = QgsProcessingParameterFile(self.CONFIG, self.tr("Configuration file (JSON/TOML)"), optional=True,
-                                       fileFilter="JSON/TOML (*.json *.toml)")
-        p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-        self.addParameter(p)
-        for p in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
-            self.addParameter(p)
+        if not self.missing_packages():  # the settings' descriptions live in core, which needs numpy
+            for param in classifier_parameters(self, self.CLASSIFIER_FIELDS):
+                self.addParameter(param)
+        self.addParameter(advanced(QgsProcessingParameterFile(
+            self.CONFIG, self.tr("Configuration file (JSON/TOML)"), optional=True,
+            fileFilter="JSON/TOML (*.json *.toml)")))
+        for param in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
+            self.addParameter(param)
         self.addParameter(worker_parameter(self, self.SEPARATE_PROCESS))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("Classified point cloud"), fileFilter="LAZ (*.laz);;LAS (*.las)"))
-        self.addOutput(QgsProcessingOutputNumber("POINT_COUNT", self.tr("Number of points")))
+        self.addOutput(QgsProcessingOutputNumber(self.POINT_COUNT, self.tr("Number of points")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.classify import load_params
-        from ..core.classify.params import ClassifierParams
 
         path = self.parameterAsFile(parameters, self.INPUT, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         if not os.path.splitext(out)[1]:  # a name typed without extension gets the default one
             out += ".laz"
-        defaults = ClassifierParams()
-        overrides = {}
-        for key, field, _ in _SWITCHES:
-            value = self.parameterAsBoolean(parameters, key, context)
-            if value != getattr(defaults, field):
-                overrides[field] = value
-        for key, field, _, kind, _, _ in _ADVANCED:
-            value = (self.parameterAsInt if kind == "int" else self.parameterAsDouble)(parameters, key, context)
-            if value != getattr(defaults, field):
-                overrides[field] = value
+        overrides = read_classifier_parameters(self, parameters, context, self.CLASSIFIER_FIELDS)
         config = self.parameterAsFile(parameters, self.CONFIG, context) or None
         params = core_call(load_params, config, **overrides)
 
@@ -153,11 +150,13 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
                         scheduler=scheduler, progress=progress_callback(feedback),
                         worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context),
                         on_guard=lambda reason: feedback.pushWarning(self.tr(
-                            f"{reason}: classifying it in {default_strip_m(path):g} m strips (see the strip width).")))
+                            "{0}: classifying it in {1:g} m strips (see the strip width).").format(
+                                reason, default_strip_m(path))))
         for msg in res["messages"]:
             feedback.pushInfo(msg)
         for stage, sec in res["stage_seconds"].items():
             feedback.pushDebugInfo(f"{stage}: {sec:.1f} s")
-        how = f" ({res['strips']} strips)" if res["strips"] else ""
-        feedback.pushInfo(self.tr(f"Wrote {res['points']} classified points{how} to {os.path.abspath(out)}"))
-        return {self.OUTPUT: out, "POINT_COUNT": res["points"]}
+        how = self.tr(" ({0} strips)").format(res["strips"]) if res["strips"] else ""
+        feedback.pushInfo(self.tr("Wrote {0} classified points{1} to {2}").format(res["points"], how,
+                                                                                  os.path.abspath(out)))
+        return {self.OUTPUT: out, self.POINT_COUNT: res["points"]}

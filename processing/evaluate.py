@@ -2,10 +2,19 @@
 import html
 import os
 
-from qgis.core import (QgsFeature, QgsFeatureSink, QgsField, QgsFields, QgsProcessingOutputHtml,
-                       QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
-                       QgsProcessingParameterFileDestination, QgsProcessingParameterString, QgsWkbTypes,
-                       QgsCoordinateReferenceSystem)
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsFeature,
+    QgsFeatureSink,
+    QgsField,
+    QgsFields,
+    QgsProcessingOutputHtml,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterString,
+    QgsWkbTypes,
+)
 from qgis.PyQt.QtCore import QVariant
 
 from .base import UrbanGroundAlgorithm, core_call
@@ -19,15 +28,16 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
     REFERENCE_FIELD = "REFERENCE_FIELD"
     OUTPUT_TABLE = "OUTPUT_TABLE"
     OUTPUT_HTML = "OUTPUT_HTML"
+    HTML = "HTML"
     GROUP = ("classification", "Classification")
 
     def name(self):
         return "evaluate"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Evaluate classification")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "Scores a classified point cloud against a reference cloud with the same points in the same "
             "order: per class TP, FP, FN, precision, recall and F1 (Balado et al. 2018, Eqs. 2-4, the layout "
@@ -35,7 +45,7 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
             "is read from 'classification' or from another dimension you name (for example 'label').\n\n"
             "Writes the table as a layer (no geometry; CSV when the output ends in .csv) and an HTML summary.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterFile(self.PREDICTION, self.tr("Classified point cloud"),
                                                      fileFilter="LAS/LAZ (*.las *.laz *.LAS *.LAZ)"))
         self.addParameter(QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference point cloud"),
@@ -47,9 +57,9 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_HTML, self.tr("HTML summary"),
                                                                 fileFilter="HTML (*.html)", optional=True,
                                                                 createByDefault=True))
-        self.addOutput(QgsProcessingOutputHtml("HTML", self.tr("Summary")))
+        self.addOutput(QgsProcessingOutputHtml(self.HTML, self.tr("Summary")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.metrics import PAPER_TABLE9, evaluate_files
 
         pred = self.parameterAsFile(parameters, self.PREDICTION, context)
@@ -84,12 +94,12 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
                 with open(tmp, "w", encoding="utf-8") as fh:
                     fh.write(_html(ev, rows, pred, ref, PAPER_TABLE9))
             results[self.OUTPUT_HTML] = html_path
-            results["HTML"] = html_path
+            results[self.HTML] = html_path
         return results
 
 
 def _html(ev, rows, pred, ref, paper):
-    from ..core import classes as C
+    from ..core.classes import CLASS_NAMES
 
     head = "".join(f"<th>{h}</th>" for h in ("class", "TP", "FP", "FN", "precision", "recall", "F1",
                                              "paper P", "paper R", "paper F1"))
@@ -98,7 +108,7 @@ def _html(ev, rows, pred, ref, paper):
         pp = paper.get(row["code"], ("", "", ""))
         body.append("<tr>" + "".join(f"<td>{html.escape(str(v))}</td>" for v in (
             row["class"], row["TP"], row["FP"], row["FN"], row["precision"], row["recall"], row["F1"], *pp)) + "</tr>")
-    names = [C.CLASS_NAMES.get(c, str(c)) for c in ev.labels]
+    names = [CLASS_NAMES.get(c, str(c)) for c in ev.labels]
     conf = "<tr><th>reference \\ predicted</th>" + "".join(f"<th>{n}</th>" for n in names) + "</tr>"
     for i, n in enumerate(names):
         conf += f"<tr><th>{n}</th>" + "".join(f"<td>{v}</td>" for v in ev.confusion[i]) + "</tr>"

@@ -1,6 +1,10 @@
 """urbanground:exportosm: the accessibility layers as OSM-tagged GeoJSON in EPSG:4326."""
-from qgis.core import QgsProcessingOutputNumber, QgsProcessingParameterEnum, QgsProcessingParameterFile, \
-    QgsProcessingParameterFileDestination
+from qgis.core import (
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+)
 
 from .base import UrbanGroundAlgorithm, core_call, progress_callback
 
@@ -11,16 +15,17 @@ class ExportOsmAlgorithm(UrbanGroundAlgorithm):
     INPUT = "INPUT"
     STANDARD = "STANDARD"
     OUTPUT = "OUTPUT"
+    FEATURE_COUNT = "FEATURE_COUNT"
     GROUP = ("accessibility", "Accessibility")
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("scipy", "shapely")
 
     def name(self):
         return "exportosm"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Export accessibility layers as OSM GeoJSON")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "Measures the accessibility layers of a classified point cloud (as 'Extract accessibility "
             "layers') and writes them as GeoJSON in WGS 84 (EPSG:4326) with OpenStreetMap / OpenSidewalks "
@@ -30,7 +35,9 @@ class ExportOsmAlgorithm(UrbanGroundAlgorithm):
             "curb ramps kerb=lowered. Every feature carries wheelchair=* and its source layer. Review the "
             "features before uploading anything to OpenStreetMap.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
+        if self.missing_packages():  # the standards' names live in core, which needs numpy
+            return
         from ..core.features.standards import STANDARD_IDS
 
         self.addParameter(QgsProcessingParameterFile(
@@ -40,9 +47,9 @@ class ExportOsmAlgorithm(UrbanGroundAlgorithm):
             defaultValue=0))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("OSM-tagged GeoJSON"), fileFilter="GeoJSON (*.geojson *.json)"))
-        self.addOutput(QgsProcessingOutputNumber("FEATURE_COUNT", self.tr("Number of features")))
+        self.addOutput(QgsProcessingOutputNumber(self.FEATURE_COUNT, self.tr("Number of features")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.features import extract_cloud_file
         from ..core.features.osm import export_osm
         from ..core.features.standards import STANDARD_IDS
@@ -50,7 +57,8 @@ class ExportOsmAlgorithm(UrbanGroundAlgorithm):
         path = self.parameterAsFile(parameters, self.INPUT, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         standard = STANDARD_IDS[self.parameterAsEnum(parameters, self.STANDARD, context)]
-        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90))
+        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard,
+                                         progress=progress_callback(feedback, 0, 90))
         n = core_call(export_osm, layers, crs_wkt, out)
-        feedback.pushInfo(self.tr(f"{n} features -> {out}"))
-        return {self.OUTPUT: out, "FEATURE_COUNT": n}
+        feedback.pushInfo(self.tr("{0} features -> {1}").format(n, out))
+        return {self.OUTPUT: out, self.FEATURE_COUNT: n}

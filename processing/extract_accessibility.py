@@ -1,8 +1,13 @@
 """urbanground:extractaccessibility: the accessibility layers of a classified cloud."""
-from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingException,
-                       QgsProcessingLayerPostProcessorInterface, QgsProcessingParameterEnum,
-                       QgsProcessingParameterFeatureSink, QgsProcessingParameterFile,
-                       QgsProcessingParameterFileDestination)
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+)
 
 from .base import UrbanGroundAlgorithm, core_call, progress_callback, read_strip_parameters, strip_parameters
 from .layer_styles import STYLE_DIR, style_layer
@@ -32,7 +37,7 @@ class _Styler(QgsProcessingLayerPostProcessorInterface):
         super().__init__()
         self.layer_name = layer_name
 
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802
+    def postProcessLayer(self, layer, context, feedback):
         if layer is not None:
             style_layer(layer, self.layer_name)
 
@@ -54,10 +59,10 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
     def name(self):
         return "extractaccessibility"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Extract accessibility layers")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "Turns a classified point cloud (from 'Classify urban ground') into one feature per real object, "
             "with the measurements an accessibility audit needs:\n"
@@ -76,7 +81,14 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
             "of context, and joins the curbs, sidewalks and roads that cross the strips' borders; memory is "
             "then set by the strip, not the file. A file too big for the memory is done so by itself.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    @staticmethod
+    def sink_key(layer):
+        """The key of the output of schema layer *layer* (``curbs`` -> ``CURBS``)."""
+        return layer.upper()
+
+    def initAlgorithm(self, config=None):
+        if self.missing_packages():  # the layers and standards live in core, which needs numpy
+            return
         from ..core.features.schema import LAYERS
         from ..core.features.standards import STANDARD_IDS
 
@@ -89,15 +101,15 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
             fileFilter="JSON (*.json)"))
         for layer, (gtype, _) in LAYERS.items():
             self.addParameter(QgsProcessingParameterFeatureSink(
-                layer.upper(), self.tr(layer.capitalize()), type=SINK_TYPES[gtype], optional=True,
+                self.sink_key(layer), self.tr(layer.capitalize()), type=SINK_TYPES[gtype], optional=True,
                 createByDefault=True))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT_GPKG, self.tr("All layers in one GeoPackage"), fileFilter="GeoPackage (*.gpkg)",
             optional=True, createByDefault=False))
-        for p in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
-            self.addParameter(p)
+        for param in strip_parameters(self, self.STRIP_WIDTH, self.SCHEDULER):
+            self.addParameter(param)
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.features import extract_cloud_file
         from ..core.features.schema import LAYERS
         from ..core.features.standards import STANDARD_IDS
@@ -106,21 +118,23 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
         standard = (self.parameterAsFile(parameters, self.STANDARD_FILE, context)
                     or STANDARD_IDS[self.parameterAsEnum(parameters, self.STANDARD, context)])
         strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
-        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90),
-                                         tile_m=strip_m, scheduler=scheduler)
-        feedback.pushInfo(self.tr(f"Standard: {std.name}"))
+        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard,
+                                         progress=progress_callback(feedback, 0, 90), tile_m=strip_m,
+                                         scheduler=scheduler)
+        feedback.pushInfo(self.tr("Standard: {0}").format(std.name))
         crs = QgsCoordinateReferenceSystem.fromWkt(crs_wkt) if crs_wkt else QgsCoordinateReferenceSystem()
         results = {}
         for layer, (gtype, _) in LAYERS.items():
             if feedback.isCanceled():
                 raise QgsProcessingException(self.tr("Cancelled."))
             fields = layer_fields_qgis(layer)
-            sink, dest = self.parameterAsSink(parameters, layer.upper(), context, fields, WKB_TYPES[gtype], crs)
+            key = self.sink_key(layer)
+            sink, dest = self.parameterAsSink(parameters, key, context, fields, WKB_TYPES[gtype], crs)
             if sink is None:
                 continue
             write_layer(sink, layer, layers.get(layer, []), fields)
             feedback.pushInfo(f"{layer}: {len(layers.get(layer, []))}")
-            results[layer.upper()] = dest
+            results[key] = dest
             if context.willLoadLayerOnCompletion(dest):
                 styler = _Styler(layer)
                 self._stylers[dest] = styler
@@ -133,6 +147,6 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
                 gpkg += ".gpkg"
             core_call(write_layers, gpkg, layers, crs_wkt)
             results[self.OUTPUT_GPKG] = gpkg
-            feedback.pushInfo(self.tr(f"All layers written to {gpkg}"))
+            feedback.pushInfo(self.tr("All layers written to {0}").format(gpkg))
         feedback.setProgress(100)
         return results

@@ -2,8 +2,7 @@
 'unreachable', the class colours of classes.tif; and the audit's outputs as styled layers."""
 import os
 
-from qgis.core import (QgsFillSymbol, QgsPalettedRasterRenderer, QgsRasterLayer, QgsSingleSymbolRenderer,
-                       QgsVectorLayer)
+from qgis.core import QgsFillSymbol, QgsPalettedRasterRenderer, QgsRasterLayer, QgsSingleSymbolRenderer, QgsVectorLayer
 from qgis.PyQt.QtGui import QColor
 
 __all__ = ["STYLE_DIR", "VECTOR_ORDER", "style_layer", "class_raster_layer", "audit_layers"]

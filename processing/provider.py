@@ -1,13 +1,11 @@
 """The ``urbanground`` Processing provider."""
-import os
-
 from qgis.core import QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
-__all__ = ["UrbanGroundProvider", "ICON_PATH"]
+from .assets import ICON_PATH
 
-ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(__file__)), "icons", "urban_ground.svg")
+__all__ = ["UrbanGroundProvider"]
 
 
 class UrbanGroundProvider(QgsProcessingProvider):
@@ -17,17 +15,17 @@ class UrbanGroundProvider(QgsProcessingProvider):
     def name(self):
         return QCoreApplication.translate("UrbanGroundProvider", "Urban Ground")
 
-    def longName(self):  # noqa: N802
+    def longName(self):
         return QCoreApplication.translate(
             "UrbanGroundProvider", "Urban Ground: accessibility maps from mobile laser scans")
 
     def icon(self):
         return QIcon(ICON_PATH)
 
-    def svgIconPath(self):  # noqa: N802
+    def svgIconPath(self):
         return ICON_PATH
 
-    def loadAlgorithms(self):  # noqa: N802
+    def loadAlgorithms(self):
         # Algorithm modules import only qgis at module level, so the provider loads even
         # when open3d or laspy is missing; canExecute() then tells the user what to install.
         from .accessible_route import AccessibleRouteAlgorithm

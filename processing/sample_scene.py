@@ -1,14 +1,26 @@
 """urbanground:samplescene: generate a synthetic MLS street scene with ground truth."""
 import os
 
-from qgis.core import (QgsFeature, QgsFeatureSink, QgsFields, QgsGeometry, QgsLineString,
-                       QgsPoint, QgsProcessing, QgsProcessingOutputFile, QgsProcessingOutputFolder,
-                       QgsProcessingOutputNumber, QgsProcessingParameterDefinition,
-                       QgsProcessingParameterEnum, QgsProcessingParameterFeatureSink,
-                       QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
-                       QgsCoordinateReferenceSystem, QgsWkbTypes)
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsFeature,
+    QgsFeatureSink,
+    QgsFields,
+    QgsGeometry,
+    QgsLineString,
+    QgsPoint,
+    QgsProcessing,
+    QgsProcessingOutputFile,
+    QgsProcessingOutputFolder,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
+    QgsWkbTypes,
+)
 
-from .base import UrbanGroundAlgorithm, core_call, progress_callback
+from .base import UrbanGroundAlgorithm, advanced, core_call, progress_callback
 
 __all__ = ["SampleSceneAlgorithm"]
 
@@ -23,15 +35,20 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
     ANGULAR_STEP = "ANGULAR_STEP"
     OUTPUT_FOLDER = "OUTPUT_FOLDER"
     OUTPUT_TRAJECTORY = "OUTPUT_TRAJECTORY"
+    SCENE = "SCENE"
+    TRUTH = "TRUTH"
+    TRAJECTORY_CSV = "TRAJECTORY_CSV"
+    OBJECTS = "OBJECTS"
+    POINT_COUNT = "POINT_COUNT"
     REQUIRES = UrbanGroundAlgorithm.REQUIRES + ("open3d",)
 
     def name(self):
         return "samplescene"
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.tr("Generate sample scene")
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.tr(
             "Generates a synthetic mobile laser scan of a street with its ground truth, for "
             "trying the plugin and measuring its accuracy.\n\n"
@@ -48,7 +65,7 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
             "curb, sidewalk and ramp with its measurements). Coordinates are in ETRS89 / UTM 29N "
             "(EPSG:25829). The same seed always gives the same scene.")
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterEnum(
             self.TYPE, self.tr("Scene type"), options=list(SCENE_TYPES), defaultValue=0))
         self.addParameter(QgsProcessingParameterNumber(
@@ -57,23 +74,23 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             self.LENGTH, self.tr("Street length (m); 100 m gives about 1.3 million points"),
             type=QgsProcessingParameterNumber.Type.Double, defaultValue=100.0, minValue=20.0, maxValue=2000.0))
-        step = QgsProcessingParameterNumber(
+        self.addParameter(advanced(QgsProcessingParameterNumber(
             self.ANGULAR_STEP, self.tr("Angle between laser pulses (degrees); larger gives fewer points"),
-            type=QgsProcessingParameterNumber.Type.Double, defaultValue=0.5, minValue=0.05, maxValue=5.0)
-        step.setFlags(step.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
-        self.addParameter(step)
+            type=QgsProcessingParameterNumber.Type.Double, defaultValue=0.5, minValue=0.05, maxValue=5.0)))
         self.addParameter(QgsProcessingParameterFolderDestination(
             self.OUTPUT_FOLDER, self.tr("Output folder")))
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TRAJECTORY, self.tr("Trajectory"), type=QgsProcessing.SourceType.TypeVectorLine,
             createByDefault=True, optional=True))
         self.addOutput(QgsProcessingOutputFolder(self.OUTPUT_FOLDER, self.tr("Output folder")))
-        for key, label in (("SCENE", "Scene point cloud (LAZ)"), ("TRUTH", "Ground truth point cloud (LAZ)"),
-                           ("TRAJECTORY_CSV", "Trajectory (CSV)"), ("OBJECTS", "Objects with measurements (JSON)")):
-            self.addOutput(QgsProcessingOutputFile(key, self.tr(label)))
-        self.addOutput(QgsProcessingOutputNumber("POINT_COUNT", self.tr("Number of points")))
+        for key, label in ((self.SCENE, self.tr("Scene point cloud (LAZ)")),
+                           (self.TRUTH, self.tr("Ground truth point cloud (LAZ)")),
+                           (self.TRAJECTORY_CSV, self.tr("Trajectory (CSV)")),
+                           (self.OBJECTS, self.tr("Objects with measurements (JSON)"))):
+            self.addOutput(QgsProcessingOutputFile(key, label))
+        self.addOutput(QgsProcessingOutputNumber(self.POINT_COUNT, self.tr("Number of points")))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         from ..core.synthetic import ScannerConfig, generate_scene, write_scene
 
         kind = SCENE_TYPES[self.parameterAsEnum(parameters, self.TYPE, context)]
@@ -82,7 +99,7 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
         step_deg = self.parameterAsDouble(parameters, self.ANGULAR_STEP, context)
         folder = self.parameterAsString(parameters, self.OUTPUT_FOLDER, context)
 
-        feedback.pushInfo(self.tr(f"Scanning a '{kind}' scene of {length_m:g} m (seed {seed})"))
+        feedback.pushInfo(self.tr("Scanning a '{0}' scene of {1:g} m (seed {2})").format(kind, length_m, seed))
         scene = core_call(generate_scene, kind, seed=seed, length_m=length_m,
                           scanner=ScannerConfig(angular_step_deg=step_deg),
                           progress=progress_callback(feedback, 0, 90))
@@ -99,10 +116,10 @@ class SampleSceneAlgorithm(UrbanGroundAlgorithm):
             sink.addFeature(feature, QgsFeatureSink.Flag.FastInsert)
         for name, n in sorted(scene.class_counts().items(), key=lambda kv: -kv[1]):
             feedback.pushInfo(f"  {name}: {n} points ({100.0 * n / scene.n_points:.2f} %)")
-        feedback.pushInfo(self.tr(f"Wrote {scene.n_points} points to {os.path.abspath(paths['scene'])}"))
-        results = {self.OUTPUT_FOLDER: folder, "SCENE": paths["scene"], "TRUTH": paths["truth"],
-                   "TRAJECTORY_CSV": paths["trajectory"], "OBJECTS": paths["objects"],
-                   "POINT_COUNT": scene.n_points}
+        feedback.pushInfo(self.tr("Wrote {0} points to {1}").format(scene.n_points, os.path.abspath(paths["scene"])))
+        results = {self.OUTPUT_FOLDER: folder, self.SCENE: paths["scene"], self.TRUTH: paths["truth"],
+                   self.TRAJECTORY_CSV: paths["trajectory"], self.OBJECTS: paths["objects"],
+                   self.POINT_COUNT: scene.n_points}
         if sink is not None:
             results[self.OUTPUT_TRAJECTORY] = sink_id
         return results

@@ -1,6 +1,14 @@
 """Feature sinks from core records (shapely geometry + attributes) and schema fields."""
-from qgis.core import (QgsFeature, QgsFeatureSink, QgsField, QgsFields, QgsGeometry, QgsProcessing,
-                       QgsProcessingException, QgsWkbTypes)
+from qgis.core import (
+    QgsFeature,
+    QgsFeatureSink,
+    QgsField,
+    QgsFields,
+    QgsGeometry,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsWkbTypes,
+)
 from qgis.PyQt.QtCore import QVariant
 
 __all__ = ["WKB_TYPES", "SINK_TYPES", "qgis_fields", "add_records", "sink_records"]

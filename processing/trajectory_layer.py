@@ -55,7 +55,8 @@ def trajectory_from_source(source, feedback=None):
             t = vertex.m() if has_m and geom_type == QgsWkbTypes.GeometryType.LineGeometry else t_attr
             rows.append((float("nan") if t is None else t, vertex.x(), vertex.y(), z))
     if len(rows) < 2:
-        raise InputError(f"Trajectory layer '{source.sourceName()}' has {len(rows)} position(s); it needs at least two.")
+        raise InputError(f"Trajectory layer '{source.sourceName()}' has {len(rows)} position(s); "
+                         f"it needs at least two.")
     table = np.asarray(rows, dtype=np.float64)
     time = table[:, 0] if np.all(np.isfinite(table[:, 0])) else None
     if time is not None:

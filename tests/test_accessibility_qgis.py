@@ -122,7 +122,7 @@ def test_processing_extract_gpkg_opens_in_qgis_with_styles(qgis_app, classified,
     assert layers["curbs"].editorWidgetSetup(kerb).type() == "ValueMap"
     # the temporary sink is a memory layer with the same features as the GeoPackage
     mem = result["CURBS"]
-    from qgis.core import QgsProcessingUtils, QgsProcessingContext
+    from qgis.core import QgsProcessingContext, QgsProcessingUtils
 
     ctx = QgsProcessingContext()
     mem_layer = mem if not isinstance(mem, str) else QgsProcessingUtils.mapLayerFromString(mem, ctx)

@@ -4,8 +4,6 @@ import os
 import subprocess
 import sys
 
-import pytest
-
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VENV_PYTHON = os.path.join(ROOT, ".venv", "bin", "python")
 
@@ -40,8 +38,8 @@ def test_plugin_root_is_not_on_sys_path(qgis_app):
 
 
 def test_package_importable_from_anywhere():
-    result = subprocess.run([VENV_PYTHON, "-P", "-c", "import urban_ground, os; print(os.path.realpath(urban_ground.__file__))"],
-                            capture_output=True, text=True, cwd="/tmp")
+    code = "import urban_ground, os; print(os.path.realpath(urban_ground.__file__))"
+    result = subprocess.run([VENV_PYTHON, "-P", "-c", code], capture_output=True, text=True, cwd="/tmp")
     assert result.returncode == 0, result.stderr
     assert os.path.realpath(result.stdout.strip()) == os.path.realpath(os.path.join(ROOT, "__init__.py"))
 
@@ -92,3 +90,40 @@ def test_samplescene_offers_every_scene_kind(qgis_app):
     from urban_ground.processing.sample_scene import SCENE_TYPES
 
     assert set(SCENE_TYPES) == set(SCENE_KINDS)
+
+
+_WITHOUT_NUMPY = """
+import os, sys
+os.environ["QT_QPA_PLATFORM"] = "offscreen"
+from qgis.core import QgsApplication
+app = QgsApplication([], False)
+app.initQgis()
+
+class Missing:  # the packages a fresh QGIS lacks, as if they were not installed
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("numpy", "scipy", "open3d", "laspy", "lazrs", "shapely", "networkx"):
+            raise ImportError(name)
+        return None
+
+sys.meta_path.insert(0, Missing())
+import urban_ground
+plugin = urban_ground.classFactory(None)
+plugin.initProcessing()
+provider = QgsApplication.processingRegistry().providerById("urbanground")
+algs = provider.algorithms()
+assert len(algs) == 8, [a.id() for a in algs]
+for alg in algs:
+    ok, message = alg.canExecute()
+    assert not ok and "pip install" in message, (alg.id(), message)
+assert "numpy" not in sys.modules
+plugin.unload()
+print("ok")
+"""
+
+
+def test_provider_loads_without_numpy():
+    """With the scientific packages missing the provider still loads; every algorithm says
+    what to install instead of failing (the core is imported only where it is used)."""
+    result = subprocess.run([VENV_PYTHON, "-P", "-c", _WITHOUT_NUMPY], capture_output=True, text=True,
+                            cwd="/", timeout=120)
+    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stdout + result.stderr

@@ -19,6 +19,43 @@ def test_provider_and_algorithms_load(qgis_app):
         assert alg.canExecute()[0], alg.canExecute()[1]
 
 
+def test_classify_parameters_come_from_the_classifier_metadata(qgis_app):
+    """Every classifier setting the dialog offers has the default, range and help of its
+    ClassifierParams field: one source, no copy in processing/."""
+    from qgis.core import QgsApplication, QgsProcessingParameterNumber
+
+    from urban_ground.core.classify.params import ClassifierParams, param_spec
+    from urban_ground.processing.classify import ClassifyAlgorithm
+
+    alg = QgsApplication.processingRegistry().algorithmById("urbanground:classify")
+    defaults = ClassifierParams()
+    assert len(ClassifyAlgorithm.CLASSIFIER_FIELDS) >= 19
+    for key, name in ClassifyAlgorithm.CLASSIFIER_FIELDS.items():
+        spec, param = param_spec(name), alg.parameterDefinition(key)
+        assert param is not None, key
+        assert param.defaultValue() == getattr(defaults, name), key
+        assert param.description() == spec.title() and spec.help in param.help(), key
+        if isinstance(param, QgsProcessingParameterNumber):
+            assert spec.rule() in param.help(), key
+            assert param.minimum() == spec.minimum, key
+            assert param.maximum() == (spec.maximum if spec.maximum is not None else param.maximum()), key
+            integer = param.dataType() == QgsProcessingParameterNumber.Type.Integer
+            assert integer == (spec.type is int), key
+    assert alg.parameterDefinition("MIN_REGION_POINTS").maximum() == 1_000_000
+    assert alg.parameterDefinition("VARIANCE_THRESHOLD").maximum() == 1
+
+
+def test_classify_refuses_an_out_of_range_setting_with_the_rule(qgis_app, small_scene, tmp_path):
+    """A bound the dialog cannot express (exclusive) is refused by validate() with its rule."""
+    import processing
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match="0 < segment_distance_m <= 5"):
+        processing.run("urbanground:classify", {"INPUT": small_scene[1]["scene"], "SEGMENT_DISTANCE": 0,
+                                                "OUTPUT": str(tmp_path / "out.laz")})
+    assert not (tmp_path / "out.laz").exists()
+
+
 def test_processing_run_samplescene(qgis_app, tmp_path):
     import processing
 
@@ -62,7 +99,7 @@ def test_cloudinfo_reads_crs(qgis_app, small_scene):
 
 
 def test_trajectory_from_point_and_line_layers(qgis_app):
-    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPoint, QgsLineString, QgsVectorLayer
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsLineString, QgsPoint, QgsVectorLayer
     from qgis.PyQt.QtCore import QVariant
 
     from urban_ground.processing.trajectory_layer import trajectory_from_source
