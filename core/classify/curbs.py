@@ -16,8 +16,7 @@ import numpy as np
 from scipy.ndimage import median_filter
 from scipy.spatial import cKDTree
 
-from ..geometry import resample_polyline
-from .segmentation import group_median
+from ..geometry import group_median, resample_polyline
 
 __all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "refine_faces", "curb_points", "curb_face_test",
            "road_level"]

@@ -3,13 +3,16 @@
 Regions are integer labels per point, -1 for "in no region". Every step is vectorised;
 the seeded collection loops over regions (not points), each pass O(remaining points).
 """
+import dataclasses
+
 import numpy as np
 from scipy import sparse
 from scipy.sparse import csgraph
 
-from ..geometry import group_median  # used here; also re-exported for the other steps
+from ..geometry import group_median
+from ..parallel import map_chunks
 
-__all__ = ["group_median", "planar_segmentation", "split_regions", "region_adjacency", "region_planes",
+__all__ = ["planar_segmentation", "split_regions", "region_adjacency", "region_planes",
            "contact_offsets", "merge_regions", "relabel", "connected_components_within"]
 
 
@@ -21,8 +24,8 @@ def relabel(labels, min_points=1):
     if not valid.any():
         return out
     lab = labels[valid]
-    # sizes by bincount and a lookup table: O(N + max label), where np.unique sorted all N
-    # labels (2 s of a 1.5 M-point run, called after every step that makes regions)
+    # sizes by bincount and a lookup table: O(N + max label), where np.unique would sort all
+    # N labels (this runs after every step that makes regions)
     counts_all = np.bincount(lab)
     present = np.flatnonzero(counts_all)  # the labels in use, increasing (np.unique's order)
     counts = counts_all[present]
@@ -117,8 +120,135 @@ def planar_segmentation(xyz, normals, residual, normal_threshold_rad=0.5, distan
     return labels
 
 
+@dataclasses.dataclass
+class _Graph:
+    """The graph "same label and closer than the radius" of :func:`connected_components_within`.
+
+    Its nodes are every point, or only the labelled ones when they are fewer than half (a
+    curb band, trunk candidates, a wall's cut columns), which saves gathering the
+    neighbours of points that have no edges.
+
+    Attributes
+    ----------
+    labels : ndarray (N,) int
+    index, distance : ndarray (N, k)
+        Neighbour graph.
+    r : ndarray () or (N,) float32
+        Edge length limit.
+    valid : ndarray (N,) bool
+        Labelled points.
+    few : bool
+        The nodes are the labelled points only.
+    nodes : ndarray (M,) int64 or None
+        The points that are nodes (None: all, M = N).
+    node_of : ndarray (N,) int64 or None
+        The node of each point, -1 for none (None: the point's own index).
+    """
+
+    labels: np.ndarray
+    index: np.ndarray
+    distance: np.ndarray
+    r: np.ndarray
+    valid: np.ndarray
+    few: bool
+    nodes: np.ndarray = None
+    node_of: np.ndarray = None
+
+    @property
+    def m(self):
+        """Number of nodes."""
+        return len(self.nodes) if self.few else len(self.labels)
+
+    def kept(self, sl, cols):
+        """The neighbours in columns *cols* of a chunk *sl* of nodes that an edge joins to it.
+
+        Returns
+        -------
+        keep : ndarray (c, k') bool
+        nbr : ndarray (c, k') int, the neighbours' nodes
+        """
+        own = self.nodes[sl] if self.few else sl
+        nbr = self.index[own, cols]
+        r = self.r
+        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
+        keep = ((self.distance[own, cols] < limit) & (self.labels[nbr] == self.labels[own][:, None])
+                & self.valid[own][:, None])
+        return keep, (self.node_of[nbr] if self.few else nbr)
+
+
+def _first_components(graph, k1):
+    """Components of the edges to the *k1* nearest neighbours (the first pass).
+
+    Parameters
+    ----------
+    graph : _Graph
+    k1 : int
+
+    Returns
+    -------
+    n_first : int
+    sub : ndarray (M,) int32, component of each node, numbered by their lowest node
+    """
+    m = graph.m
+
+    def edges(sl):
+        # row-major: already the CSR layout, so no (row, col) list is built and nothing sorted
+        keep, nbr = graph.kept(sl, slice(0, k1))
+        return keep.sum(axis=1), nbr[keep]
+
+    parts = map_chunks(edges, m, 100_000)
+    indptr = np.zeros(m + 1, dtype=np.int64)
+    np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
+    cols = np.concatenate([p[1] for p in parts]).astype(np.int32, copy=False)
+    del parts  # (the chunks' copies of the columns)
+    if indptr[-1] < np.iinfo(np.int32).max:
+        indptr = indptr.astype(np.int32)
+    csr = sparse.csr_matrix((np.ones(len(cols), dtype=np.int8), cols, indptr), shape=(m, m))
+    return csgraph.connected_components(csr, directed=False)
+
+
+def _join_far_links(graph, k1, n_first, sub):
+    """The first pass's components joined by the edges to the farther neighbours.
+
+    Parameters
+    ----------
+    graph : _Graph
+    k1 : int
+    n_first : int
+    sub : ndarray (M,) int32
+        First-pass component of each node.
+
+    Returns
+    -------
+    ndarray (M,) int32, component of each node
+    """
+    def links(sl):
+        # the farther neighbours' edges that join two first-pass components
+        keep, nbr = graph.kept(sl, slice(k1, None))
+        a = np.broadcast_to(sub[sl][:, None], keep.shape)
+        b = sub[np.where(keep, nbr, 0)]
+        keep &= a != b
+        return a[keep], b[keep]
+
+    parts = map_chunks(links, graph.m, 100_000)
+    a = np.concatenate([p[0] for p in parts])
+    b = np.concatenate([p[1] for p in parts])
+    del parts
+    if len(a):
+        key = np.unique(np.minimum(a, b).astype(np.int64) * n_first + np.maximum(a, b))
+        joins = sparse.csr_matrix((np.ones(len(key), dtype=np.int8), (key // n_first, key % n_first)),
+                                  shape=(n_first, n_first))
+        # first-pass components are numbered by their lowest node, so numbering their
+        # unions by the lowest component numbers them by the lowest node too
+        sub = csgraph.connected_components(joins, directed=False)[1][sub]
+    return sub
+
+
 def connected_components_within(labels, index, distance, radius, first_k=8):
     """Connected components of the graph "same label and closer than *radius*".
+
+    The graph of Alg. 1 (split, Balado et al. 2018, Sec. 3.1.2), also used for other point
+    sets (curb bands, trunks, ramps, cut columns).
 
     Parameters
     ----------
@@ -129,10 +259,11 @@ def connected_components_within(labels, index, distance, radius, first_k=8):
         the larger radius of its two ends).
     first_k : int
         The components are found in two passes: on the edges to the *first_k* nearest
-        neighbours, then on the few links that the farther neighbours add between those
-        components. The answer is that of the whole graph; the second pass only saves
-        scipy's transpose of it (csc_tocsr, 4 of the split's 5 s on 1.5 M points x 50
-        neighbours), which the small first graph and the contracted second one make cheap.
+        neighbours (:func:`_first_components`), then on the few links that the farther
+        neighbours add between those components (:func:`_join_far_links`). The answer is
+        that of the whole graph; the second pass only saves scipy's transpose of it
+        (csc_tocsr, most of the split's time with 50 neighbours), which the small first
+        graph and the contracted second one make cheap.
 
     Returns
     -------
@@ -143,69 +274,24 @@ def connected_components_within(labels, index, distance, radius, first_k=8):
     -----
     O(N k) for the edges, plus the sort of the links between first-pass components.
     """
-    from ..parallel import map_chunks
-
     labels = np.asarray(labels)
     n = len(labels)
-    r = np.asarray(radius, dtype=np.float32)
     valid = labels >= 0
-    # the graph's nodes: every point, or only the labelled ones when they are fewer than
-    # half (a curb band, trunk candidates, a wall's cut columns), which saves gathering the
-    # neighbours of points that have no edges
     few = valid.sum() < n // 2
-    nodes = np.flatnonzero(valid) if few else None
-    m = len(nodes) if few else n
+    graph = _Graph(labels, index, distance, np.asarray(radius, dtype=np.float32), valid, few)
     comp = np.full(n, -1, dtype=np.int32)
-    if m == 0:
-        return comp
     if few:
-        node_of = np.full(n, -1, dtype=np.int64)
-        node_of[nodes] = np.arange(m)
+        graph.nodes = np.flatnonzero(valid)
+        if not len(graph.nodes):
+            return comp
+        graph.node_of = np.full(n, -1, dtype=np.int64)
+        graph.node_of[graph.nodes] = np.arange(len(graph.nodes))
+    elif n == 0:
+        return comp
     k1 = int(min(max(first_k, 1), index.shape[1]))
-
-    def kept(sl, cols):
-        # the neighbours in columns *cols* of a chunk of nodes that an edge joins to it
-        own = nodes[sl] if few else sl
-        nbr = index[own, cols]
-        limit = np.maximum(r[own][:, None], r[nbr]) if r.ndim else r
-        keep = (distance[own, cols] < limit) & (labels[nbr] == labels[own][:, None]) & valid[own][:, None]
-        return keep, (node_of[nbr] if few else nbr)
-
-    def edges(sl):
-        # row-major: already the CSR layout, so no (row, col) list is built and nothing sorted
-        keep, nbr = kept(sl, slice(0, k1))
-        return keep.sum(axis=1), nbr[keep]
-
-    parts = map_chunks(edges, m, 100_000)
-    indptr = np.zeros(m + 1, dtype=np.int64)
-    np.cumsum(np.concatenate([p[0] for p in parts]), out=indptr[1:])
-    cols = np.concatenate([p[1] for p in parts]).astype(np.int32, copy=False)
-    del parts  # (the chunks' copies of the columns)
-    if indptr[-1] < np.iinfo(np.int32).max:
-        indptr = indptr.astype(np.int32)
-    graph = sparse.csr_matrix((np.ones(len(cols), dtype=np.int8), cols, indptr), shape=(m, m))
-    n_first, sub = csgraph.connected_components(graph, directed=False)
-    del graph, cols, indptr
+    n_first, sub = _first_components(graph, k1)
     if index.shape[1] > k1:
-        def links(sl):
-            # the farther neighbours' edges that join two first-pass components
-            keep, nbr = kept(sl, slice(k1, None))
-            a = np.broadcast_to(sub[sl][:, None], keep.shape)
-            b = sub[np.where(keep, nbr, 0)]
-            keep &= a != b
-            return a[keep], b[keep]
-
-        parts = map_chunks(links, m, 100_000)
-        a = np.concatenate([p[0] for p in parts])
-        b = np.concatenate([p[1] for p in parts])
-        del parts
-        if len(a):
-            key = np.unique(np.minimum(a, b).astype(np.int64) * n_first + np.maximum(a, b))
-            joins = sparse.csr_matrix((np.ones(len(key), dtype=np.int8), (key // n_first, key % n_first)),
-                                      shape=(n_first, n_first))
-            # first-pass components are numbered by their lowest node, so numbering their
-            # unions by the lowest component numbers them by the lowest node too
-            sub = csgraph.connected_components(joins, directed=False)[1][sub]
+        sub = _join_far_links(graph, k1, n_first, sub)
     if not few:
         comp[:] = sub
         comp[~valid] = -1
@@ -214,6 +300,7 @@ def connected_components_within(labels, index, distance, radius, first_k=8):
     # of its own (scipy numbers components by their lowest node): component c starts at
     # node p_c, point nodes[p_c], and the nodes[p_c] - p_c unlabelled points before it are
     # as many components numbered before it
+    nodes = graph.nodes
     _, first = np.unique(sub, return_index=True)
     comp[nodes] = sub + (nodes[first] - first)[sub]
     return comp
@@ -235,8 +322,6 @@ def _cross_links(labels, index, distance, max_distance_m):
     Returns rows, cols (point indices) and a, b (their regions), each (L,); found in
     chunks on all cores without building the full (N k) edge list.
     """
-    from ..parallel import map_chunks
-
     def links(sl):
         nbr = index[sl]
         a = labels[sl][:, None]
