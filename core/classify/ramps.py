@@ -1,16 +1,20 @@
 """Ramps between levels (class 68), beyond the paper.
 
 A ramp is walkable ground whose slope along its run differs from the street's own grade
-by about 4-12 % (METHOD.md section 2). The paper's tilt test (0-15 degrees horizontal)
-puts ramps with the sidewalk, and planar segmentation merges them with the levels they
-join, so ramps are found per point: the surface gradient of each sidewalk point (from its
-normal, averaged over its neighbours) is compared with the street's grade at the same
-station, and connected runs that rise enough and do not touch the road become ramps.
-A curb ramp (the sidewalk's dip to a lowered curb) touches the road and stays sidewalk.
+by about 4-12 % (docs/method.md section 2). The paper's tilt test (Balado et al. 2018,
+Sec. 3.2: 0-15 degrees is horizontal) puts ramps with the sidewalk, and planar
+segmentation merges them with the levels they join, so ramps are found per point: the
+surface gradient of each sidewalk point (from its normal, averaged over its neighbours)
+is compared with the street's grade at the same station, and connected runs that rise
+enough and do not touch the road become ramps. A curb ramp (the sidewalk's dip to a
+lowered curb) touches the road and stays sidewalk.
 """
 import numpy as np
+from scipy.spatial import cKDTree
 
-from .segmentation import connected_components_within, group_median
+from ..geometry import group_median
+from ..parallel import map_chunks
+from .segmentation import connected_components_within
 
 __all__ = ["street_grade", "walk_gradient", "detect_ramps"]
 
@@ -64,8 +68,6 @@ def walk_gradient(xyz, walk, normals, index, distance, radius_m=0.2, min_points=
 
     O(N k).
     """
-    from ..parallel import map_chunks
-
     nz = np.maximum(np.abs(normals[:, 2]), 1e-3)
     g_normal = (-normals[:, :2] / nz[:, None] * np.sign(normals[:, 2:3] + 1e-12)).astype(np.float32)
 
@@ -100,10 +102,79 @@ def walk_gradient(xyz, walk, normals, index, distance, radius_m=0.2, min_points=
     return out
 
 
+def _relative_slope(xyz, walk, road, normals, s, tangent_xy, index, distance, radius_m, cross_allowance):
+    """The gradient and the height of every point relative to the street.
+
+    A sidewalk that follows the street's grade for 60 m rises as much as a ramp, but is
+    none; sidewalks slope up to ~2 % across for drainage: only slope beyond
+    *cross_allowance* counts across.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3); walk, road : ndarray (N,) bool; normals : ndarray (N, 3) unit
+    s : ndarray (N,); tangent_xy : ndarray (N, 2)
+    index, distance : ndarray (N, k)
+    radius_m, cross_allowance : float
+
+    Returns
+    -------
+    g_rel : ndarray (N, 2) float64
+        Surface gradient less the street's grade along the trajectory.
+    z_rel : ndarray (N,) float64
+        Height above the street at the same station.
+    slope : ndarray (N,) float64
+        Running slope with the cross slope's excess.
+    total : ndarray (N,) float64
+        Running slope with the whole cross slope.
+    """
+    g_mean = walk_gradient(xyz, walk, normals, index, distance, radius_m)
+    grade = street_grade(s[road], xyz[road, 2])(s)
+    g_rel = g_mean - grade[:, None] * tangent_xy
+    z_rel = xyz[:, 2] - _street_height(s[road], xyz[road, 2])(s)
+    along = np.einsum("ij,ij->i", g_rel, tangent_xy)
+    across = tangent_xy[:, 0] * g_mean[:, 1] - tangent_xy[:, 1] * g_mean[:, 0]
+    across_excess = np.maximum(np.abs(across) - cross_allowance, 0.0)
+    return g_rel, z_rel, np.hypot(along, across_excess), np.hypot(along, across)
+
+
+def _candidate_runs(cand, index, distance, radius_m, min_points=30):
+    """Connected runs of *cand* points of *min_points* or more, as lists of point indices.
+
+    One pass over the runs: points sorted by run, cut at the run boundaries.
+
+    Parameters
+    ----------
+    cand : ndarray (N,) bool
+    index, distance : ndarray (N, k)
+    radius_m : float
+    min_points : int
+
+    Returns
+    -------
+    list of ndarray (M,) int64
+    """
+    labels = np.where(cand, 0, -1).astype(np.int32)
+    comp = connected_components_within(labels, index, distance, radius_m)
+    on = np.flatnonzero(comp >= 0)
+    if not len(on):
+        return []
+    sizes = np.bincount(comp[on])
+    on = on[sizes[comp[on]] >= min_points]
+    if not len(on):
+        return []
+    order = on[np.argsort(comp[on], kind="stable")]
+    cuts = np.flatnonzero(np.diff(comp[order])) + 1
+    return np.split(order, cuts)
+
+
 def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, walk_code,
                  min_slope=0.035, max_slope=0.14, min_rise_m=0.15, min_run_m=2.0, road_clearance_m=0.5,
                  radius_m=0.2, cross_allowance=0.025, max_run_m=15.0, min_cover=0.6, cover_cell_m=0.25):
     """Points of *walk_code* that lie on a ramp.
+
+    The steps of the module's description: the slope relative to the street
+    (:func:`_relative_slope`), connected runs of sloping points (:func:`_candidate_runs`),
+    and per run its rise, run, cover and clearance from the road.
 
     Parameters
     ----------
@@ -128,41 +199,19 @@ def detect_ramps(xyz, cls, normals, s, tangent_xy, index, distance, road_code, w
     road = cls == road_code
     if walk.sum() < 50 or road.sum() < 50:
         return np.zeros(len(cls), dtype=bool)
-    g_mean = walk_gradient(xyz, walk, normals, index, distance, radius_m)
-    grade = street_grade(s[road], xyz[road, 2])(s)
-    # the gradient and the height relative to the street: a sidewalk that follows the
-    # street's grade for 60 m rises as much as a ramp, but is none
-    g_rel = g_mean - grade[:, None] * tangent_xy
-    z_rel = xyz[:, 2] - _street_height(s[road], xyz[road, 2])(s)
-    along = np.einsum("ij,ij->i", g_rel, tangent_xy)
-    across = tangent_xy[:, 0] * g_mean[:, 1] - tangent_xy[:, 1] * g_mean[:, 0]
-    # sidewalks slope up to ~2 % across for drainage: only slope beyond that counts across
-    across_excess = np.maximum(np.abs(across) - cross_allowance, 0.0)
-    slope = np.hypot(along, across_excess)
-    cand = walk & (slope >= min_slope) & (np.hypot(along, across) <= max_slope)
-    labels = np.where(cand, 0, -1).astype(np.int32)
-    comp = connected_components_within(labels, index, distance, radius_m)
+    g_rel, z_rel, slope, total = _relative_slope(xyz, walk, road, normals, s, tangent_xy, index, distance, radius_m,
+                                                 cross_allowance)
+    runs = _candidate_runs(walk & (slope >= min_slope) & (total <= max_slope), index, distance, radius_m)
     out = np.zeros(len(cls), dtype=bool)
-    # one pass over the runs of 30 points or more: points sorted by run, cut at the run
-    # boundaries (a loop over the few candidate runs, never over points)
-    on = np.flatnonzero(comp >= 0)
-    if not len(on):
+    if not runs:
         return out
-    sizes = np.bincount(comp[on])
-    on = on[sizes[comp[on]] >= 30]
-    if not len(on):
-        return out
-    order = on[np.argsort(comp[on], kind="stable")]
-    cuts = np.flatnonzero(np.diff(comp[order])) + 1
-    from scipy.spatial import cKDTree
-
     road_tree = cKDTree(xyz[road, :2])
     # walkable points per cover cell, as sorted cell keys and counts
     cell_ij = np.floor((xyz[:, :2] - xyz[:, :2].min(axis=0)) / cover_cell_m).astype(np.int64)
     width = int(cell_ij[:, 1].max()) + 1
     cell_key = cell_ij[:, 0] * width + cell_ij[:, 1]
     walk_keys, walk_counts = np.unique(cell_key[walk], return_counts=True)
-    for pts in np.split(order, cuts):
+    for pts in runs:  # a loop over the few candidate runs, never over points
         p = xyz[pts]
         # the run's axis: the principal direction of its gradients, not their mean (a ramp
         # up and down again is one run whose gradients cancel)
