@@ -1,13 +1,14 @@
 """Curb lines from lateral height profiles across the trajectory (beyond the paper).
 
-The paper finds curbs as low vertical regions and separates road from sidewalk by a
-normal-variance break; both fail where the curb is low (< 5 cm, the paper's own
-limit), lowered at a crossing (no break: the sidewalks join the road) or hidden behind
-parked cars. Here the ground is put in the trajectory's frame (s along, t across, left
-positive), a height profile is taken across it every metre, and the curb on each side is
-the first step up of at least ``min_curb_height_m`` going out from the vehicle. Curb
-positions are then cleaned and interpolated along the street, so a lowered or occluded
-stretch inherits the line of its neighbours. Complexity O(N log N).
+The paper finds curbs as low vertical regions (Balado et al. 2018, Sec. 3.2) and
+separates road from sidewalk by a normal-variance break (Sec. 3.1.5, Alg. 5); both fail
+where the curb is low (< 5 cm, the paper's own limit), lowered at a crossing (no break:
+the sidewalks join the road) or hidden behind parked cars. Here the ground is put in the
+trajectory's frame (s along, t across, left positive), a height profile is taken across
+it every metre, and the curb on each side is the first step up of at least
+``min_curb_height_m`` going out from the vehicle. Curb positions are then cleaned and
+interpolated along the street, so a lowered or occluded stretch inherits the line of its
+neighbours. Complexity O(N log N).
 """
 import dataclasses
 import warnings
@@ -23,10 +24,23 @@ __all__ = ["trajectory_frame", "CurbLines", "find_curb_lines", "refine_faces", "
 
 
 def trajectory_frame(xy, traj_xy, step_m=0.25, return_tangent=False):
-    """Station s (m along) and signed offset t (m, left positive) of points *xy* (N, 2).
+    """Station s (m along) and signed offset t (m, left positive) of points *xy*.
 
-    With *return_tangent*, also the unit xy direction (N, 2) of the trajectory at each
-    point's nearest station.
+    Parameters
+    ----------
+    xy : ndarray (N, 2) float64
+    traj_xy : array_like (M, 2) or (M, 3)
+        The trajectory's positions (only x, y are used).
+    step_m : float
+        The trajectory is resampled every *step_m* (m); a point takes its nearest sample.
+    return_tangent : bool
+
+    Returns
+    -------
+    s, t : ndarray (N,) float64
+    tangent : ndarray (N, 2) float64
+        Only with *return_tangent*: the unit xy direction of the trajectory at each
+        point's nearest station.
     """
     stations, samples, tangent = resample_polyline(np.asarray(traj_xy, dtype=np.float64)[:, :2], step_m)
     _, i = cKDTree(samples).query(xy, workers=-1)
@@ -40,10 +54,20 @@ def trajectory_frame(xy, traj_xy, step_m=0.25, return_tangent=False):
 class CurbLines:
     """Curb offset per station bin and side (+1 left, -1 right).
 
-    offset[side] : (S,) distance of the curb face from the trajectory (m, positive), NaN
-    where the side has no curb; foot_z/top_z: road and sidewalk level beside it; found:
-    bins where a step was measured (not interpolated); refined: bins whose offset was put
-    on the face's points by :func:`refine_faces` (None before).
+    Attributes
+    ----------
+    s0, ds : float
+        Station of the first bin's start and the bin length (m).
+    offset : dict side -> ndarray (S,) float64
+        Distance of the curb face from the trajectory (m, positive), NaN where the side
+        has no curb.
+    foot_z, top_z : dict side -> ndarray (S,) float64
+        Road and sidewalk level beside it (m).
+    found : dict side -> ndarray (S,) bool
+        Bins where a step was measured (not interpolated).
+    refined : dict side -> ndarray (S,) bool, or None
+        Bins whose offset was put on the face's points by :func:`refine_faces` (None
+        before).
     """
 
     s0: float
@@ -55,7 +79,18 @@ class CurbLines:
     refined: dict = None
 
     def refined_at(self, side, s):
-        """Whether the line at stations *s* was refined onto its face (False outside)."""
+        """Whether the line at stations *s* was refined onto its face (False outside).
+
+        Parameters
+        ----------
+        side : int
+            +1 left, -1 right.
+        s : ndarray (N,) float64
+
+        Returns
+        -------
+        ndarray (N,) bool
+        """
         if self.refined is None:
             return np.zeros(np.shape(s), dtype=bool)
         flags = self.refined[side]
@@ -64,6 +99,19 @@ class CurbLines:
         return inside & flags[np.clip(k, 0, len(flags) - 1)]
 
     def at(self, side, s, what="offset"):
+        """The line's *what* ("offset", "foot_z" or "top_z") at stations *s*, interpolated.
+
+        Parameters
+        ----------
+        side : int
+            +1 left, -1 right.
+        s : ndarray (N,) float64
+        what : str
+
+        Returns
+        -------
+        ndarray (N,) float64, NaN everywhere where the side has no value
+        """
         arr = getattr(self, "offset" if what == "offset" else what)[side]
         centres = self.s0 + (np.arange(len(arr)) + 0.5) * self.ds
         ok = np.isfinite(arr)
@@ -73,7 +121,19 @@ class CurbLines:
 
 
 def _profile_medians(sbin, tbin, z, n_s, n_t):
-    """Median z per (s, t) cell as an (n_s, n_t) array (NaN where empty)."""
+    """Median z per (s, t) cell (NaN where empty).
+
+    Parameters
+    ----------
+    sbin, tbin : ndarray (N,) int64
+        Cell of each point along and across.
+    z : ndarray (N,) float64
+    n_s, n_t : int
+
+    Returns
+    -------
+    ndarray (n_s, n_t) float64
+    """
     uniq, med = group_median(sbin * n_t + tbin, z, upper=False)
     out = np.full(n_s * n_t, np.nan)
     out[uniq] = med
@@ -81,7 +141,17 @@ def _profile_medians(sbin, tbin, z, n_s, n_t):
 
 
 def _ffill(a, limit):
-    """Forward-fill NaNs along axis 1, at most *limit* cells."""
+    """Forward-fill NaNs along axis 1, at most *limit* cells.
+
+    Parameters
+    ----------
+    a : ndarray (S, T) float64
+    limit : int
+
+    Returns
+    -------
+    ndarray (S, T) float64, a copy
+    """
     out = a.copy()
     last = np.where(np.isfinite(a[:, :1]), a[:, :1], np.nan)
     gap = np.zeros((a.shape[0], 1))
@@ -94,10 +164,83 @@ def _ffill(a, limit):
     return out
 
 
+def _first_step(prof, w, lvl, dt, min_curb_height_m, max_curb_height_m):
+    """The first step up of each profile going out from the vehicle, and its face.
+
+    Parameters
+    ----------
+    prof : ndarray (S, T) float64
+        Height profiles across the trajectory, one per station bin (:func:`_profile_medians`).
+    w, lvl : int
+        The rise window and the level window (cells).
+    dt : float
+        Cell across (m).
+    min_curb_height_m, max_curb_height_m : float
+
+    Returns
+    -------
+    has : ndarray (S,) bool
+        Profiles with a step.
+    foot, top : ndarray (S,) float64
+        Road and sidewalk level at the step (NaN without).
+    offset : ndarray (S,) float64
+        Distance of the face from the trajectory (m; NaN without).
+    """
+    n_s, n_t = prof.shape
+    # rise[j] = level just outside j minus level at j; a curb is the first j (going
+    # out) where the rise exceeds the minimum and the outer level stays up
+    pad = np.full((n_s, w + lvl + 1), np.nan)
+    p = np.concatenate([prof, pad], axis=1)
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells beyond the data
+        rise = p[:, w:w + n_t] - prof
+        outer = np.nanmedian(np.stack([p[:, w + k:w + k + n_t] for k in range(lvl)]), axis=0) - prof
+    step = (rise > min_curb_height_m) & (outer > min_curb_height_m) & (outer < max_curb_height_m)
+    # the road near the vehicle (first 0.5 m) is never a curb
+    step[:, : int(0.5 / dt)] = False
+    has = step.any(axis=1)
+    j = np.argmax(step, axis=1)
+    rows = np.arange(n_s)
+    jj = np.clip(j, 0, n_t - 1)
+    foot = np.where(has, prof[rows, jj], np.nan)
+    top = np.where(has, foot + outer[rows, jj], np.nan)
+    # the face is where the profile first passes half-way from foot to top
+    ahead = np.stack([p[rows, np.clip(jj + k, 0, p.shape[1] - 1)] for k in range(w + 2)], axis=1)
+    with np.errstate(invalid="ignore"):
+        past = ahead > (0.5 * (foot + top))[:, None]
+    k_mid = np.where(past.any(axis=1), np.argmax(past, axis=1), w)
+    offset = np.where(has, (j + k_mid) * dt, np.nan)
+    return has, foot, top, offset
+
+
 def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=1.0, dt=0.05,
                     max_offset_m=15.0, rise_window_m=0.2, level_window_m=0.5, smooth_bins=11,
                     outlier_m=0.3, min_found_share=0.2, max_level_above_road_m=0.6):
     """Curb line on each side of the trajectory from ground points (s, t, z).
+
+    The module's method: a height profile across the trajectory every *ds*, the first
+    step up going out from the vehicle, then cleaned along the street.
+
+    Parameters
+    ----------
+    s, t, z : ndarray (N,) float64
+        Station, signed offset (:func:`trajectory_frame`) and height of the ground points.
+    min_curb_height_m, max_curb_height_m : float
+        Heights of a curb's step (m).
+    ds, dt : float
+        Profile spacing along and cell across (m).
+    max_offset_m : float
+        Farthest a curb is looked for from the trajectory (m).
+    rise_window_m, level_window_m : float
+        Distance over which the step rises, and the width of the level beyond it (m).
+    smooth_bins : int
+        Median filter along the street (bins) against which outliers are found.
+    outlier_m : float
+        Offsets this far from the filtered line are dropped (m).
+    min_found_share : float
+        A side where fewer bins measured a step has no curb.
+    max_level_above_road_m : float
+        Ground this far above the road (car roofs, benches) is left out (m).
 
     Returns
     -------
@@ -119,29 +262,7 @@ def find_curb_lines(s, t, z, min_curb_height_m=0.025, max_curb_height_m=0.3, ds=
         sb = np.floor((s[m] - s0) / ds).astype(np.int64)
         tb = np.floor(np.abs(t[m]) / dt).astype(np.int64)
         prof = _ffill(_profile_medians(sb, tb, z[m], n_s, n_t), limit=w)
-        # rise[j] = level just outside j minus level at j; a curb is the first j (going
-        # out) where the rise exceeds the minimum and the outer level stays up
-        pad = np.full((n_s, w + lvl + 1), np.nan)
-        p = np.concatenate([prof, pad], axis=1)
-        with np.errstate(invalid="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells beyond the data
-            rise = p[:, w:w + n_t] - prof
-            outer = np.nanmedian(np.stack([p[:, w + k:w + k + n_t] for k in range(lvl)]), axis=0) - prof
-        step = (rise > min_curb_height_m) & (outer > min_curb_height_m) & (outer < max_curb_height_m)
-        # the road near the vehicle (first 0.5 m) is never a curb
-        step[:, : int(0.5 / dt)] = False
-        has = step.any(axis=1)
-        j = np.argmax(step, axis=1)
-        rows = np.arange(n_s)
-        jj = np.clip(j, 0, n_t - 1)
-        foot = np.where(has, prof[rows, jj], np.nan)
-        top = np.where(has, foot + outer[rows, jj], np.nan)
-        # the face is where the profile first passes half-way from foot to top
-        ahead = np.stack([p[rows, np.clip(jj + k, 0, p.shape[1] - 1)] for k in range(w + 2)], axis=1)
-        with np.errstate(invalid="ignore"):
-            past = ahead > (0.5 * (foot + top))[:, None]
-        k_mid = np.where(past.any(axis=1), np.argmax(past, axis=1), w)
-        offset = np.where(has, (j + k_mid) * dt, np.nan)
+        has, foot, top, offset = _first_step(prof, w, lvl, dt, min_curb_height_m, max_curb_height_m)
         found = has.copy()
         if found.mean() < min_found_share:
             offset[:] = np.nan
@@ -169,6 +290,13 @@ def refine_faces(lines, s, t, z, search_m=0.15, min_points=3, min_height_m=0.06)
     moves to their median offset. Curbs lower than *min_height_m* keep the profile's line:
     the middle half of their face is within the noise of the road and the sidewalk.
     O(N log N).
+
+    Parameters
+    ----------
+    lines : CurbLines
+    s, t, z : ndarray (N,) float64
+        Station, signed offset and height of every point.
+    search_m, min_points, min_height_m : float, int, float
 
     Returns
     -------
@@ -200,10 +328,20 @@ def refine_faces(lines, s, t, z, search_m=0.15, min_points=3, min_height_m=0.06)
 
 
 def road_level(s, t, z, ds=1.0, under_m=1.0):
-    """Height of the road under the vehicle along the street: s -> z (None without points).
+    """Height of the road under the vehicle along the street.
 
     The median z of the points within *under_m* of the trajectory, per *ds* bin,
     interpolated along s.
+
+    Parameters
+    ----------
+    s, t, z : ndarray (N,) float64
+    ds, under_m : float
+
+    Returns
+    -------
+    callable ndarray (M,) -> ndarray (M,) float64, s -> z; None without points under the
+    trajectory
     """
     under = np.abs(t) < under_m
     if not under.any():
@@ -215,6 +353,12 @@ def road_level(s, t, z, ds=1.0, under_m=1.0):
 
 
 def _nan_median_filter(a, size):
+    """Median filter of *a* (S,) over *size* bins, NaNs filled by interpolation first.
+
+    Returns
+    -------
+    ndarray (S,) float64 (*a* itself when it holds no finite value)
+    """
     filled = a.copy()
     ok = np.isfinite(a)
     if not ok.any():
@@ -226,6 +370,15 @@ def _nan_median_filter(a, size):
 
 def curb_points(s, t, z, lines, band_m=0.12, margin_m=0.006):
     """Points on the face or edge of a curb: near the line, between road and sidewalk level.
+
+    Parameters
+    ----------
+    s, t, z : ndarray (N,) float64
+    lines : CurbLines
+    band_m : float
+        Horizontal distance from the line (m).
+    margin_m : float
+        Height above the foot and below the top (m).
 
     Returns
     -------
@@ -263,6 +416,16 @@ def curb_face_test(s, t, z, cls, lines, band_m, curb_code, road_code, sidewalk_c
     in front of the face and in its lower half is road. In the face's lowest quarter the
     column begins *column_foot_front_m* in front of the line (there road and face points
     are at one height, and the road's can lie 1-2 cm in front of the face).
+
+    Parameters
+    ----------
+    s, t, z : ndarray (N,) float64
+    cls : ndarray (N,) uint8
+    lines : CurbLines
+    band_m : float or ndarray (N,)
+    curb_code, road_code, sidewalk_code : int
+    bevel_m, column_m, column_foot_front_m : float or None
+    column_from : tuple of int
 
     Returns
     -------
