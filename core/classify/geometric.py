@@ -7,6 +7,7 @@ import numpy as np
 from scipy import ndimage
 
 from .refine import in_plane_columns
+from .segmentation import region_planes
 
 __all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
 
@@ -104,8 +105,6 @@ def geometric_classes(xyz, labels, params, fixed, spacing=None):
     prelim : ndarray (R,) of str (one of PRELIM)
     features : dict of per-region arrays (normal, tilt_deg, height_m, count, centroid)
     """
-    from .segmentation import region_planes
-
     r = int(labels.max()) + 1
     centroid, normal, _, count = region_planes(xyz, labels, r)
     tilt = tilt_deg(normal)

@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..parallel import n_threads
+from ..parallel import map_chunks, n_threads
 
 __all__ = ["Neighbourhood", "knn", "pca_normals", "sym3_smallest_eigen"]
 
@@ -128,8 +128,6 @@ def _centred_f32(xyz):
 
 def _pca(x32, index, chunk, weights, rows, vectors):
     """:func:`pca_normals` on the coordinates of :func:`_centred_f32`."""
-    from ..parallel import map_chunks
-
     n = len(index)
     rows = np.arange(n) if rows is None else np.asarray(rows)
     normals = np.empty((n, 3), dtype=np.float32) if vectors else None

@@ -23,7 +23,7 @@ from scipy.spatial import cKDTree
 
 from ..geometry import row_median
 
-__all__ = ["riser_tops"]
+__all__ = ["points_and_classes", "riser_tops"]
 
 
 def points_and_classes(xyz, cls):

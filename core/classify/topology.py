@@ -12,6 +12,8 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse import csgraph
 
+from ..errors import InputError
+
 __all__ = ["load_library", "verify", "GROUND_PRELIM"]
 
 _LIBRARY = os.path.join(os.path.dirname(os.path.dirname(__file__)), "data", "graph_library.json")
@@ -20,8 +22,6 @@ GROUND_PRELIM = ("road", "sidewalk", "curb", "tread", "riser", "ramp")
 
 def load_library(path=None):
     """Read a graph library; see the shipped file for its layout."""
-    from ..errors import InputError
-
     path = path or _LIBRARY
     try:
         with open(path, encoding="utf-8") as fh:
