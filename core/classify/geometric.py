@@ -1,7 +1,8 @@
-"""Preliminary geometric classification (paper section 3.2, Fig. 6).
+"""Preliminary geometric classification (Balado et al. 2018, Sec. 3.2, Fig. 6).
 
 Each region gets one of: horizontal -> sidewalk or tread (by width); vertical ->
-riser-or-curb or high vertical element (by stretch-averaged height); else other.
+riser-or-curb or high vertical element (by stretch-averaged height); else other
+(docs/method.md section 1).
 """
 import numpy as np
 from scipy import ndimage
@@ -16,7 +17,16 @@ PRELIM = ("road", "sidewalk", "tread", "riser_or_curb", "hve", "other")
 
 
 def tilt_deg(normals):
-    """Eq. 1: tilt = |atan(sqrt(Nx^2 + Ny^2) / Nz)|, degrees; 0 = horizontal surface."""
+    """Eq. 1 (Sec. 3.2): tilt = |atan(sqrt(Nx^2 + Ny^2) / Nz)|, degrees; 0 = horizontal surface.
+
+    Parameters
+    ----------
+    normals : array_like (R, 3)
+
+    Returns
+    -------
+    ndarray (R,) float64
+    """
     normals = np.asarray(normals, dtype=np.float64)
     return np.degrees(np.abs(np.arctan2(np.hypot(normals[:, 0], normals[:, 1]), np.abs(normals[:, 2]))))
 
@@ -27,6 +37,17 @@ def stretch_heights(xyz, labels, normals_r, regions, stretch_m=0.5, min_points=3
     The region is cut along its horizontal direction into stretches of *stretch_m*; the
     height of a stretch is its z range; the region's height is the mean over stretches
     with at least *min_points* points, which ignores the grade of an inclined curb.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int
+    normals_r : ndarray (R, 3)
+        Region normals.
+    regions : array_like (V,) int
+        The vertical regions to measure.
+    stretch_m : float
+    min_points : int
 
     Returns
     -------
@@ -61,6 +82,16 @@ def narrow_regions(xyz, labels, regions, passage_width_m=1.2, pixel_m=0.1, spaci
     Each region is rasterised in xy at *pixel_m* (at least the local point spacing when
     *spacing_m* is given, so sparse regions are not full of holes), closed by one pixel,
     then eroded with a disc of diameter *passage_width_m*.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int
+    regions : array_like (H,) int
+        The horizontal regions to test.
+    passage_width_m, pixel_m : float
+    spacing_m : ndarray (N,) float, optional
+        Local point spacing (m).
 
     Returns
     -------
@@ -98,12 +129,21 @@ def narrow_regions(xyz, labels, regions, passage_width_m=1.2, pixel_m=0.1, spaci
 def geometric_classes(xyz, labels, params, fixed, spacing=None):
     """Preliminary class of every region (Fig. 6) and the region planes.
 
-    *fixed* maps regions whose class is already known (road, curb) to it.
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int, -1 = in no region
+    params : ClassifierParams
+        The tilt ranges, the step height, the stretch, the passage width and its pixel.
+    fixed : dict int -> str
+        Regions whose class is already known (road, curb), and that class.
+    spacing : ndarray (N,) float, optional
+        Local point spacing (m), used when ``params.adapt_to_density``.
 
     Returns
     -------
     prelim : ndarray (R,) of str (one of PRELIM)
-    features : dict of per-region arrays (normal, tilt_deg, height_m, count, centroid)
+    features : dict of per-region arrays (normal, tilt_deg, height_m, count, centroid, area_m2)
     """
     r = int(labels.max()) + 1
     centroid, normal, _, count = region_planes(xyz, labels, r)
@@ -127,8 +167,22 @@ def geometric_classes(xyz, labels, params, fixed, spacing=None):
 
 
 def region_areas(xyz, labels, n_regions, pixel_m=0.1, spacing=None):
-    """Plan area of each region: occupied xy cells of *pixel_m* (of the local spacing when
-    coarser), in m^2. O(N log N)."""
+    """Plan area of each region: occupied xy cells of *pixel_m* (of the local spacing when coarser).
+
+    O(N log N).
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int, -1 = in no region
+    n_regions : int
+    pixel_m : float
+    spacing : ndarray (N,) float, optional
+
+    Returns
+    -------
+    ndarray (R,) float64, m^2
+    """
     ok = labels >= 0
     lab = labels[ok]
     px = np.full(len(lab), pixel_m)

@@ -1,4 +1,4 @@
-"""Neighbourhoods and PCA normals (paper section 3.1.1).
+"""Neighbourhoods and PCA normals (Balado et al. 2018, Sec. 3.1.1; docs/method.md section 1).
 
 One k-nearest-neighbour query (scipy cKDTree, both cores) serves the normals, the split
 graph, the region adjacency and the fragment assignment.
@@ -30,6 +30,7 @@ class Neighbourhood:
 
     @property
     def k(self):
+        """Neighbours per point (int)."""
         return self.index.shape[1]
 
 
@@ -45,16 +46,20 @@ def knn(xyz, k, tree=None, chunk=20_000, progress=None, keep=None):
     chunk : int
         Points queried per call. It bounds the memory of scipy's int64 and float64
         answers (8 MB each at k = 50, 16 MB at k = 100), small enough for glibc to reuse
-        the freed block instead of mapping and faulting in fresh pages on every call.
-        The k = 100 search of a 1.5 M street alone: 0.9 s of system time at 100 000 per
-        call, 0.06 s at 10 000; the whole classification of it with 20 000: system
-        6.0-6.5 -> 4.3 s (without ``core.parallel.reused_heap``, which also avoids it).
+        the freed block instead of mapping and faulting in fresh pages on every call
+        (larger blocks cost system time in page faults, unless
+        ``core.parallel.reused_heap`` is on, which also avoids it).
     progress : callable(float), optional
     keep : int, optional
         Store only the nearest *keep* of the *k* neighbours. With it, returns
         ``(Neighbourhood, residual)``: the PCA residual of each point from all *k*
         neighbours, computed chunk by chunk, so the (N, k) neighbour table never exists
         whole (Alg. 5's k = 100 variance then costs the memory of *keep* columns).
+
+    Returns
+    -------
+    Neighbourhood
+        Or ``(Neighbourhood, residual)`` with *keep*, residual ndarray (N,) float32.
     """
     n = len(xyz)
     if n < 2:
@@ -119,15 +124,41 @@ def pca_normals(xyz, index, chunk=20_000, weights=None, rows=None, vectors=True)
 
 
 def _centred_f32(xyz):
-    """(3, N) float32 coordinates relative to the cloud's centre: 0.1 mm at 1 km, and the
-    PCA's offsets are taken between points metres apart, where float32 is exact to a
-    micrometre. O(N): computed once per cloud, not once per chunk of queries."""
+    """Coordinates relative to the cloud's centre, in float32, one row per axis.
+
+    0.1 mm at 1 km, and the PCA's offsets are taken between points metres apart, where
+    float32 is exact to a micrometre. O(N): computed once per cloud, not once per chunk
+    of queries.
+
+    Parameters
+    ----------
+    xyz : array_like (N, 3)
+
+    Returns
+    -------
+    ndarray (3, N) float32, C-contiguous
+    """
     xyz = np.asarray(xyz)
     return np.ascontiguousarray((xyz - xyz.mean(axis=0)).astype(np.float32).T)
 
 
 def _pca(x32, index, chunk, weights, rows, vectors):
-    """:func:`pca_normals` on the coordinates of :func:`_centred_f32`."""
+    """:func:`pca_normals` on the coordinates of :func:`_centred_f32`.
+
+    Parameters
+    ----------
+    x32 : ndarray (3, N) float32
+    index : ndarray (M, k) int
+    chunk : int
+    weights : ndarray (M, k), optional
+    rows : ndarray (M,) int, optional
+    vectors : bool
+
+    Returns
+    -------
+    normals : ndarray (M, 3) float32 or None
+    residual : ndarray (M,) float32
+    """
     n = len(index)
     rows = np.arange(n) if rows is None else np.asarray(rows)
     normals = np.empty((n, 3), dtype=np.float32) if vectors else None
@@ -135,6 +166,7 @@ def _pca(x32, index, chunk, weights, rows, vectors):
     upper_i, upper_j = np.triu_indices(3)
 
     def work(sl):
+        # the covariance and its smallest eigenpair of a chunk of points, written in place
         nbr, own = index[sl], rows[sl]
         # offsets to the point, one contiguous (c, k) block per coordinate
         d = [x32[a][nbr] - x32[a][own][:, None] for a in range(3)]

@@ -20,7 +20,19 @@ __all__ = ["street_grade", "walk_gradient", "detect_ramps"]
 
 
 def _street_profile(s_road, z_road, ds):
-    """Median road height per *ds* bin along the trajectory: (bin centres, heights)."""
+    """Median road height per *ds* bin along the trajectory.
+
+    Parameters
+    ----------
+    s_road, z_road : ndarray (N,) float64
+        Station and height of the road points.
+    ds : float
+
+    Returns
+    -------
+    centres, heights : ndarray (B,) float64
+        The occupied bins' centres (m along) and median heights.
+    """
     s0 = np.floor(s_road.min())
     uniq, med = group_median(np.floor((s_road - s0) / ds).astype(np.int64), z_road)
     return s0 + (uniq + 0.5) * ds, med
@@ -29,7 +41,18 @@ def _street_profile(s_road, z_road, ds):
 def street_grade(s_road, z_road, ds=2.0, smooth=5):
     """Grade dz/ds of the road along the trajectory: per-bin medians, differentiated.
 
-    Returns a function s -> grade (fraction).
+    Parameters
+    ----------
+    s_road, z_road : ndarray (N,) float64
+        Station and height of the road points.
+    ds : float
+        Bin length (m).
+    smooth : int
+        Moving average over this many bins.
+
+    Returns
+    -------
+    callable ndarray (M,) -> ndarray (M,) float64, s -> grade (fraction)
     """
     centres, med = _street_profile(s_road, z_road, ds)
     if len(centres) < 3:
@@ -42,7 +65,17 @@ def street_grade(s_road, z_road, ds=2.0, smooth=5):
 
 
 def _street_height(s_road, z_road, ds=2.0):
-    """Height of the road along the trajectory: per-bin medians, interpolated (s -> z)."""
+    """Height of the road along the trajectory: per-bin medians, interpolated.
+
+    Parameters
+    ----------
+    s_road, z_road : ndarray (N,) float64
+    ds : float
+
+    Returns
+    -------
+    callable ndarray (M,) -> ndarray (M,) float64, s -> z
+    """
     centres, med = _street_profile(s_road, z_road, ds)
     return lambda s: np.interp(s, centres, med)
 
@@ -74,6 +107,7 @@ def walk_gradient(xyz, walk, normals, index, distance, radius_m=0.2, min_points=
     rows = np.flatnonzero(walk)
 
     def fit(sl):
+        # the plane of a chunk of walkable points, or their mean normal's gradient
         sl = rows[sl]
         nbr = index[sl]
         w = (walk[nbr] & (distance[sl] < radius_m)).astype(np.float64)

@@ -1,5 +1,7 @@
-"""Coplanar refinement (Alg. 4) and road-sidewalk refinement (Alg. 5), paper 3.1.4-3.1.5."""
+"""Coplanar refinement (Alg. 4) and road-sidewalk refinement (Alg. 5).
 
+Balado et al. 2018, Sec. 3.1.4-3.1.5; docs/method.md section 1.
+"""
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -10,7 +12,16 @@ __all__ = ["in_plane_columns", "coplanar_refinement", "regions_under_trajectory"
 
 
 def _horizontal_axis(normal):
-    """Unit horizontal direction lying in a (near-vertical) plane of *normal* (R, 3)."""
+    """Unit horizontal direction lying in a (near-vertical) plane of each normal.
+
+    Parameters
+    ----------
+    normal : ndarray (R, 3)
+
+    Returns
+    -------
+    ndarray (R, 3) float64, z = 0
+    """
     u = np.column_stack([-normal[:, 1], normal[:, 0], np.zeros(len(normal))])
     norm = np.linalg.norm(u, axis=1, keepdims=True)
     return u / np.where(norm > 0, norm, 1.0)
@@ -21,13 +32,24 @@ def in_plane_columns(xyz, points, labels_of_points, normals_r, width_m):
 
     Parameters
     ----------
-    points : ndarray (M,) indices into *xyz*; labels_of_points : (M,) their regions
-    normals_r : ndarray (R, 3), region normals
+    xyz : ndarray (N, 3)
+    points : ndarray (M,) int
+        Indices into *xyz*.
+    labels_of_points : ndarray (M,) int
+        Their regions.
+    normals_r : ndarray (R, 3)
+        Region normals.
+    width_m : float
 
     Returns
     -------
-    keys : (C,) unique column keys (region in the high 32 bits), inverse : (M,) column of
-    each point, count : (C,), zmin, zmax : (C,) z range of each column
+    keys : ndarray (C,) int64
+        Unique column keys (region in the high 32 bits).
+    inverse : ndarray (M,) int
+        Column of each point.
+    count : ndarray (C,) int
+    zmin, zmax : ndarray (C,) float64
+        z range of each column.
     """
     u = np.einsum("ij,ij->i", xyz[points, :2], _horizontal_axis(normals_r[labels_of_points])[:, :2])
     col = np.floor(u / width_m).astype(np.int64)
@@ -42,7 +64,7 @@ def in_plane_columns(xyz, points, labels_of_points, normals_r, width_m):
 
 def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_step_m=0.25,
                         pixel_m=0.1, min_points=100, split_radius=0.1):
-    """Cut low columns out of tall vertical regions (Alg. 4): a riser coplanar with a wall.
+    """Cut low columns out of tall vertical regions: a riser coplanar with a wall (Sec. 3.1.4, Alg. 4).
 
     Each tall vertical region is rasterised in its own plane with *pixel_m* columns along
     its horizontal direction; points of columns lower than *height_step_m* are cut out and
@@ -50,9 +72,17 @@ def coplanar_refinement(xyz, labels, normals_r, tall, index, distance, height_st
 
     Parameters
     ----------
+    xyz : ndarray (N, 3)
     labels : ndarray (N,) int32
     normals_r : ndarray (R, 3), region normals
     tall : ndarray (R,) bool, the tall vertical regions to examine
+    index, distance : ndarray (N, k)
+        Neighbour graph, for the cut points' connected groups.
+    height_step_m, pixel_m, min_points, split_radius : float, float, int, float
+
+    Returns
+    -------
+    ndarray (N,) int32, the regions relabelled by decreasing size
     """
     labels = labels.copy()
     cand = np.flatnonzero(tall[np.maximum(labels, 0)] & (labels >= 0))
@@ -81,7 +111,16 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
 
     Parameters
     ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int
+    candidate : ndarray (R,) bool
+        The regions that may be under the trajectory.
     trajectory : ndarray (M, 2) or (M, 3)
+    radius_m, step_m, min_depth_m, low_band_m : float
+
+    Returns
+    -------
+    ndarray (H,) int, the regions hit, increasing
     """
     pts = np.flatnonzero(candidate[np.maximum(labels, 0)] & (labels >= 0))
     trajectory = np.asarray(trajectory, dtype=np.float64)
@@ -97,7 +136,7 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
     at = np.unique(np.concatenate([np.arange(0.0, station[-1], step_m), [station[-1]]]))
     t = np.column_stack([np.interp(at, station, trajectory[:, i]) for i in range(3)])
     # every (sample, point) pair closer than the radius, from one vectorised query of the
-    # samples' small tree (the per-sample ball lists were 1 s of Python on 1.5 M points);
+    # samples' small tree (not a Python loop over per-sample ball lists);
     # a point near a trajectory that passes twice has more samples in reach: the query
     # widens until the last neighbour asked for is out of reach
     tree = cKDTree(t[:, :2])
@@ -128,12 +167,24 @@ def regions_under_trajectory(xyz, labels, candidate, trajectory, radius_m, step_
 
 def road_sidewalk_refinement(xyz, labels, ground_regions, trajectory, k=100, variance_threshold=0.0005,
                              split_radius=0.1, min_points=25, trajectory_radius_m=1.5):
-    """Separate road from sidewalk inside the ground regions under the trajectory (Alg. 5).
+    """Separate road from sidewalk in the ground regions under the trajectory (Sec. 3.1.5, Alg. 5).
 
     Normal variance from *k* neighbours (of the same ground points); points above
     *variance_threshold* (curbs, joints between slopes) are taken out, the rest is split
     into connected parts, the taken-out points go back to the nearest part; parts under
     the trajectory are road, the others sidewalk.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int
+    ground_regions : array_like (G,) int
+        The horizontal regions under the trajectory.
+    trajectory : ndarray (M, 2) or (M, 3)
+    k : int
+    variance_threshold, split_radius : float (split_radius also ndarray (N,))
+    min_points : int
+    trajectory_radius_m : float
 
     Returns
     -------

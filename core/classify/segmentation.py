@@ -1,4 +1,6 @@
-"""Planar segmentation, split, adjacency and merge (paper sections 3.1.1-3.1.3).
+"""Planar segmentation, split, adjacency and merge (Balado et al. 2018, Sec. 3.1.1-3.1.3).
+
+The first steps of the pipeline of docs/method.md section 1.
 
 Regions are integer labels per point, -1 for "in no region". Every step is vectorised;
 the seeded collection loops over regions (not points), each pass O(remaining points).
@@ -17,7 +19,17 @@ __all__ = ["planar_segmentation", "split_regions", "region_adjacency", "region_p
 
 
 def relabel(labels, min_points=1):
-    """Renumber labels 0..R-1 by decreasing size; labels of fewer than *min_points* -> -1."""
+    """Renumber labels 0..R-1 by decreasing size; labels of fewer than *min_points* -> -1.
+
+    Parameters
+    ----------
+    labels : array_like (N,) int, -1 = in no region
+    min_points : int
+
+    Returns
+    -------
+    ndarray (N,) int32
+    """
     labels = np.asarray(labels)
     out = np.full(labels.shape, -1, dtype=np.int32)
     valid = labels >= 0
@@ -311,6 +323,19 @@ def split_regions(labels, index, distance, radius_m, min_points):
 
     Components are found on the k-nearest-neighbour graph limited to edges shorter than
     *radius_m* (a scalar, or one radius per point when adapting to density).
+    Balado et al. 2018, Sec. 3.1.2.
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int, -1 = in no region
+    index, distance : ndarray (N, k)
+        Neighbour graph (normals.knn).
+    radius_m : float or ndarray (N,)
+    min_points : int
+
+    Returns
+    -------
+    ndarray (N,) int32, the new regions by decreasing size
     """
     comp = connected_components_within(labels, index, distance, radius_m)
     return relabel(comp, min_points=min_points + 1)
@@ -319,10 +344,23 @@ def split_regions(labels, index, distance, radius_m, min_points):
 def _cross_links(labels, index, distance, max_distance_m):
     """Neighbour links shorter than *max_distance_m* between two different regions.
 
-    Returns rows, cols (point indices) and a, b (their regions), each (L,); found in
-    chunks on all cores without building the full (N k) edge list.
+    Found in chunks on all cores without building the full (N k) edge list.
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int
+    index, distance : ndarray (N, k)
+    max_distance_m : float
+
+    Returns
+    -------
+    rows, cols : ndarray (L,) int32
+        The two points of each link.
+    a, b : ndarray (L,)
+        Their regions.
     """
     def links(sl):
+        # the links of a chunk of points
         nbr = index[sl]
         a = labels[sl][:, None]
         b = labels[nbr]
@@ -335,7 +373,16 @@ def _cross_links(labels, index, distance, max_distance_m):
 
 
 def region_adjacency(labels, index, distance, max_distance_m, min_links=1):
-    """Adjacent regions (Alg. 3): pairs linked by a k-nearest-neighbour edge.
+    """Adjacent regions (Alg. 3, Sec. 3.1.3): pairs linked by a k-nearest-neighbour edge.
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int, -1 = in no region
+    index, distance : ndarray (N, k)
+    max_distance_m : float
+        Longest link (m).
+    min_links : int
+        Fewest links of an adjacent pair.
 
     Returns
     -------
@@ -356,6 +403,13 @@ def region_adjacency(labels, index, distance, max_distance_m, min_links=1):
 
 def region_planes(xyz, labels, n_regions=None):
     """Least-squares plane of every region from per-region moments (bincount).
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int, -1 = in no region
+    n_regions : int, optional
+        R (default: the largest label + 1).
 
     Returns
     -------
@@ -393,9 +447,20 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
     pairs :func:`merge_regions` may merge): a wall and the ground beside it are
     adjacent, but their offset is never asked for. O(L log L) for L links.
 
+    Parameters
+    ----------
+    xyz : ndarray (N, 3)
+    labels : ndarray (N,) int
+    index, distance : ndarray (N, k)
+    max_distance_m : float
+    centroid, normal : ndarray (R, 3)
+        The regions' planes (:func:`region_planes`).
+    normal_threshold_rad : float, optional
+
     Returns
     -------
-    pairs : ndarray (E, 2), offsets : ndarray (E,)
+    pairs : ndarray (E, 2) int32
+    offsets : ndarray (E,) float64
     """
     _, cols, a, b = _cross_links(labels, index, distance, max_distance_m)
     if normal_threshold_rad is not None and len(a):
@@ -412,17 +477,43 @@ def contact_offsets(xyz, labels, index, distance, max_distance_m, centroid, norm
 
 
 def _normals_within(normal_a, normal_b, threshold_rad):
-    """Whether the unit normals of each row (M, 3) are within *threshold_rad* (either
-    orientation): the merge's test, shared with contact_offsets' filter. O(M)."""
+    """Whether the unit normals of each row are within *threshold_rad* (either orientation).
+
+    The merge's test, shared with contact_offsets' filter. O(M).
+
+    Parameters
+    ----------
+    normal_a, normal_b : ndarray (M, 3)
+    threshold_rad : float
+
+    Returns
+    -------
+    ndarray (M,) bool
+    """
     return np.abs(np.einsum("ij,ij->i", normal_a, normal_b)) >= np.cos(threshold_rad)
 
 
 def merge_regions(labels, pairs, normals, normal_threshold_rad, offsets=None, max_offset_m=None):
-    """Merge (Alg. 2): components of "adjacent and normals within the threshold".
+    """Merge (Alg. 2, Sec. 3.1.3): components of "adjacent and normals within the threshold".
 
     With *offsets* (see :func:`contact_offsets`) two regions must also meet in one plane
     (offset below *max_offset_m*): parallel surfaces a step apart, such as two treads or a
     tread and the sidewalk, are adjacent with similar normals but are not one surface.
+
+    Parameters
+    ----------
+    labels : ndarray (N,) int, -1 = in no region
+    pairs : ndarray (E, 2)
+        Adjacent regions (:func:`region_adjacency`).
+    normals : ndarray (R, 3)
+        Region normals.
+    normal_threshold_rad : float
+    offsets : ndarray (E,), optional
+    max_offset_m : float, optional
+
+    Returns
+    -------
+    ndarray (N,) int32, the merged regions by decreasing size
     """
     r = int(labels.max()) + 1 if (labels >= 0).any() else 0
     if r == 0:

@@ -1,11 +1,12 @@
 """Riser tops: the highest points of a riser face belong to the riser, not to the tread above.
 
-Beyond the paper. A scan line that climbs a riser leaves a column of points on its face
+Beyond the paper (its risers are regions, Balado et al. 2018, Sec. 3.2; what a riser holds:
+docs/method.md section 2). A scan line that climbs a riser leaves a column of points on its face
 (one vertical line, the same x, y to the range noise), up to the nosing. The column's top
 points lie within a centimetre or two below the tread above, inside every level tolerance,
 so the segmentation (distance to the tread's plane) and the height map (cell levels) give
-them to the tread. On the benchmark that is 10-25 % of a stair's riser points (a riser of
-15 cm 10 m from the vehicle holds two or three points per column).
+them to the tread: a tenth to a quarter of a stair's riser points on a street scan (a
+riser of 15 cm 10 m from the vehicle holds two or three points per column).
 
 Such a point is told from a tread point at the nosing by two facts, both needed:
 
@@ -27,7 +28,23 @@ __all__ = ["points_and_classes", "riser_tops"]
 
 
 def points_and_classes(xyz, cls):
-    """*xyz* as (N, 3) float64 and *cls* as (N,) arrays; ValueError if they do not match."""
+    """*xyz* and *cls* as arrays of matching shapes.
+
+    Parameters
+    ----------
+    xyz : array_like (N, 3)
+    cls : array_like (N,)
+
+    Returns
+    -------
+    xyz : ndarray (N, 3) float64
+    cls : ndarray (N,)
+
+    Raises
+    ------
+    ValueError
+        If the shapes do not match.
+    """
     xyz = np.asarray(xyz, dtype=np.float64)
     cls = np.asarray(cls)
     if xyz.ndim != 2 or xyz.shape[1] != 3 or cls.shape != (len(xyz),):

@@ -1,9 +1,9 @@
-"""Final topological classification (paper section 3.3, Figs. 9-11).
+"""Final topological classification (Balado et al. 2018, Sec. 3.3, Figs. 9-11).
 
 Each preliminary tread and riser-or-curb is verified against a library of elementary
 adjacency graphs kept as data (``core/data/graph_library.json``); unverified ones become
 'other'. Then the ground elements not connected to the ground network (the component of
-the road) are dropped to 'other'.
+the road) are dropped to 'other'. The library's graphs: docs/method.md section 1.
 """
 import json
 import os
@@ -21,7 +21,24 @@ GROUND_PRELIM = ("road", "sidewalk", "curb", "tread", "riser", "ramp")
 
 
 def load_library(path=None):
-    """Read a graph library; see the shipped file for its layout."""
+    """Read a graph library; see the shipped file for its layout.
+
+    Parameters
+    ----------
+    path : str, optional
+        Default: the shipped ``core/data/graph_library.json``.
+
+    Returns
+    -------
+    dict
+        ``graphs`` (each with ``class``, ``neighbours``, ``from``, ``forbid``, optionally
+        ``max_area_m2``), ``fallback`` and ``neighbour_aliases``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or a graph lacks its fields.
+    """
     path = path or _LIBRARY
     try:
         with open(path, encoding="utf-8") as fh:
@@ -39,6 +56,17 @@ def load_library(path=None):
 
 
 def _neighbour_sets(n_regions, pairs):
+    """The neighbours of each region.
+
+    Parameters
+    ----------
+    n_regions : int
+    pairs : ndarray (E, 2)
+
+    Returns
+    -------
+    list of set of int, one per region
+    """
     nbrs = [set() for _ in range(n_regions)]
     for a, b in pairs:
         nbrs[a].add(int(b))
@@ -51,6 +79,19 @@ def _matches(graph, available, present, area):
 
     *available*: class -> count with aliases expanded (a riser-or-curb counts as either);
     *present*: the neighbours' own classes, for 'forbid' (a riser-or-curb is no curb yet).
+
+    Parameters
+    ----------
+    graph : dict
+        One graph of the library.
+    available : dict str -> int
+    present : set of str
+    area : float or None
+        The region's area (m^2).
+
+    Returns
+    -------
+    bool
     """
     need = {}
     for c in graph["neighbours"]:
@@ -115,7 +156,22 @@ def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
 
 
 def drop_unconnected(classes, pairs, report=None):
-    """Ground elements outside the road's connected component become 'other' (Sec. 3.3.3)."""
+    """Ground elements outside the road's connected component become 'other' (Sec. 3.3.3).
+
+    Without a road the largest ground component is kept.
+
+    Parameters
+    ----------
+    classes : ndarray (R,) of str
+    pairs : ndarray (E, 2)
+        Adjacent regions.
+    report : dict, optional
+        Gets ``dropped_unconnected``.
+
+    Returns
+    -------
+    ndarray (R,) of str, a copy (*classes* itself when no region is ground)
+    """
     r = len(classes)
     ground = np.isin(classes, GROUND_PRELIM)
     if not ground.any():

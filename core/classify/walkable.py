@@ -1,5 +1,8 @@
 """Walkable ground the regions missed: levels of the height map that are mostly sidewalk.
 
+Beyond the paper (its sidewalk is the horizontal regions that survive the width test,
+Balado et al. 2018, Sec. 3.2; what is sidewalk: docs/method.md section 2).
+
 Near a facade or 8-20 m from the vehicle the scan is sparse and one pavement breaks into
 small regions the geometric step rejects (too narrow for the passage width) and no
 fragment rule rescues. Seen as a 2.5-D surface the pavement is still one *level*: cells
@@ -92,8 +95,19 @@ def treads_on_walkable_levels(xyz, cls, tread_code, walk_code, barrier_codes, mi
 
     A tread lies between two risers, on a level of its own; a "tread" on the pavement's
     level is a strip of that pavement the segmentation joined to a step (a facade strip
-    beside a stair's first tread, benchmark street 2). *barrier_codes* (road, curb) stay out
-    of the height map; *kwargs* go to :func:`walkable_levels`.
+    beside a stair's first tread). *barrier_codes* (road, curb) stay out of the height map;
+    *kwargs* go to :func:`walkable_levels`.
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3) float64
+    cls : array_like (N,) class codes
+    tread_code, walk_code : int
+    barrier_codes : tuple of int
+    min_share : float
+        Share of a level's floor points that must be *walk_code*.
+    **kwargs
+        Further arguments of :func:`walkable_levels`.
 
     Returns
     -------
