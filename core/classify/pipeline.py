@@ -32,7 +32,8 @@ from ..errors import InputError
 from ..geometry import near_points, spatial_order
 from ..parallel import pipeline_memory
 from ..progress import Stages
-from . import curbs, geometric, ramps, refine, segmentation as seg, topology
+from . import curbs, geometric, ramps, refine, topology
+from . import segmentation as seg
 from .curb_profile import curb_profile_refinement, pseudo_trajectory
 from .fragments import assign_fragments, walk_fragments
 from .normals import knn, pca_normals

@@ -38,7 +38,25 @@ from scipy import ndimage
 
 from ..geometry import floor_points
 
-__all__ = ["SparseStairs", "detect_sparse_stairs"]
+__all__ = ["SparseStairs", "SparseStairParams", "StepProfile", "detect_sparse_stairs"]
+
+
+@dataclasses.dataclass(frozen=True)
+class StepProfile:
+    """The step profile fitted to one sparse stair.
+
+    Attributes
+    ----------
+    riser_m : float, the fitted riser height (m)
+    going_m : float, the fitted going (tread depth, m)
+    ascent_xy : tuple of float, the unit vector (2,) up the stair in plan
+    share : float, the share (0-1) of its candidate's points on the profile
+    """
+
+    riser_m: float
+    going_m: float
+    ascent_xy: tuple
+    share: float
 
 
 @dataclasses.dataclass
@@ -51,8 +69,7 @@ class SparseStairs:
     stair : ndarray (N,) int32, the stair a tread or riser point belongs to, else -1
     n_stairs : int
     risers_per_stair : list of int
-    profiles : list of dict, per stair the fitted ``riser_m`` and ``going_m``, the ascent as a
-        unit vector ``ascent_xy`` and the ``share`` of its candidate's points on the profile
+    profiles : list of StepProfile, the profile fitted to each stair
     """
 
     tread: np.ndarray
@@ -597,7 +614,7 @@ class _Found:
     stair : ndarray (M,) int64, the flight of a labelled point, else -1
     per_stair : list of int
         Risers of each flight.
-    profiles : list of dict
+    profiles : list of StepProfile
         As :attr:`SparseStairs.profiles`.
     """
 
@@ -732,27 +749,19 @@ def _label_flight(found, p, members, fit, g, u, ks, riser_tolerance_m, tread_tol
         _label_footprint(found, sid, fit, k_lo, k_hi, u_all, p[:, 2], in_width, riser_tolerance_m,
                          tread_tolerance_m, face_edge_m)
     found.per_stair.append(int(k_hi - k_lo + 1))
-    found.profiles.append({"riser_m": float(fit.riser), "going_m": float(fit.going), "ascent_xy": g.tolist(),
-                           "share": float(fit.share)})
+    found.profiles.append(StepProfile(riser_m=float(fit.riser), going_m=float(fit.going), ascent_xy=tuple(g.tolist()),
+                                      share=float(fit.share)))
 
 
-def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=0.9, rough_min_m=0.02,
-                         rough_max_m=0.09, riser_min_m=0.08, riser_max_m=0.22, going_min_m=0.22, going_max_m=0.5,
-                         min_area_m2=0.5, min_points=60, min_on_profile=0.7, min_risers=3,
-                         riser_tolerance_m=0.04, tread_tolerance_m=0.02, avoid=None, avoid_distance_m=1.0,
-                         extend_to_footprint=True, refine_direction=True, porch_max_depth_m=2.0,
-                         face_edge_m=0.015):
-    """Find sparse stairs among the *candidate* points by fitting a step profile.
+@dataclasses.dataclass(frozen=True)
+class SparseStairParams:
+    """Settings of :func:`detect_sparse_stairs`, built once from the classifier's parameters.
 
-    The four steps of the module's description: steep cells (:func:`_steep_candidates`),
-    the profile (:func:`_candidate_profile`), acceptance (:func:`_risers_holding_points`)
-    and labels (:func:`_label_flight`).
+    :meth:`from_classifier` takes those the user sets (``ClassifierParams.stair_*`` and
+    ``sparse_stair_*``); the rest are the detector's own, each with its reason.
 
-    Parameters
+    Attributes
     ----------
-    xyz : ndarray (N, 3) float64
-    candidate : ndarray (N,) bool
-        Points that may be stairs (not road, curb, or stairs found already).
     cell_m : float
         Raster cell (m) of the plane fits (3 x 3 windows: about two steps).
     slope_min, slope_max : float
@@ -769,6 +778,8 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         cells; the profile's acceptance, not the area, keeps rough ground out.
     min_points : int
         Fewest points of a candidate.
+    avoid_distance_m : float
+        How near (m) to the *avoid* points no candidate may come (see :func:`detect_sparse_stairs`).
     min_on_profile : float
         Share of a candidate's points that must lie on the fitted profile.
     min_risers : int
@@ -778,10 +789,6 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
     riser_tolerance_m, tread_tolerance_m : float
         A point within this horizontal distance of a riser's plane (between its levels) is
         on the riser; within this height of a tread's level (over its going), on the tread.
-    avoid : ndarray (N,) bool, optional
-        Points (road and curbs) no candidate may come within *avoid_distance_m* of: a stair
-        seen this sparsely stands back from the road, while a curb with the road's edge and
-        the pavement behind it can fit a step profile of three risers in a sparse scan.
     extend_to_footprint : bool
         Label by the accepted profile also the candidate points outside the candidate's
         cells but within the flight's footprint (between its lowest and highest riser,
@@ -802,49 +809,107 @@ def detect_sparse_stairs(xyz, candidate, cell_m=0.25, slope_min=0.25, slope_max=
         Turn the ascent by the risers' tilt (least squares u = u0 + k d + tilt v over the
         face points) when the flight is over 1 m wide: the cells' mean gradient is off by
         a degree or so, enough to put the ends of a wide flight's risers off the profile.
+    """
+
+    cell_m: float = 0.25
+    slope_min: float = 0.25
+    slope_max: float = 0.9
+    rough_min_m: float = 0.02
+    rough_max_m: float = 0.09
+    riser_min_m: float = 0.08
+    riser_max_m: float = 0.22
+    going_min_m: float = 0.22
+    going_max_m: float = 0.5
+    min_area_m2: float = 0.5
+    min_points: int = 60
+    min_on_profile: float = 0.7
+    min_risers: int = 3
+    riser_tolerance_m: float = 0.04
+    tread_tolerance_m: float = 0.02
+    avoid_distance_m: float = 1.0
+    extend_to_footprint: bool = True
+    refine_direction: bool = True
+    porch_max_depth_m: float = 2.0
+    face_edge_m: float = 0.015
+
+    @classmethod
+    def from_classifier(cls, params):
+        """The detector's settings from a :class:`~.params.ClassifierParams`."""
+        return cls(riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
+                   min_on_profile=params.sparse_stair_min_fit, porch_max_depth_m=params.stair_landing_max_m,
+                   face_edge_m=params.sparse_stair_face_edge_m)
+
+    def validate(self):
+        """Raise ValueError for settings the detector cannot work with; return self."""
+        if self.face_edge_m is not None and not self.face_edge_m >= 0:
+            raise ValueError(f"face_edge_m must be >= 0 m or None, got {self.face_edge_m}")
+        if not (0 < self.riser_min_m < self.riser_max_m) or not (0 < self.going_min_m < self.going_max_m):
+            raise ValueError("riser and going ranges must be positive and increasing")
+        return self
+
+
+def detect_sparse_stairs(xyz, candidate, avoid=None, params=None, **overrides):
+    """Find sparse stairs among the *candidate* points by fitting a step profile.
+
+    The four steps of the module's description: steep cells (:func:`_steep_candidates`),
+    the profile (:func:`_candidate_profile`), acceptance (:func:`_risers_holding_points`)
+    and labels (:func:`_label_flight`).
+
+    Parameters
+    ----------
+    xyz : ndarray (N, 3) float64
+    candidate : ndarray (N,) bool
+        Points that may be stairs (not road, curb, or stairs found already).
+    avoid : ndarray (N,) bool, optional
+        Points (road and curbs) no candidate may come within ``avoid_distance_m`` of: a stair
+        seen this sparsely stands back from the road, while a curb with the road's edge and
+        the pavement behind it can fit a step profile of three risers in a sparse scan.
+    params : SparseStairParams, optional
+        The detector's settings (default: :class:`SparseStairParams`'s).
+    **overrides
+        Fields of :class:`SparseStairParams` to replace (``min_risers=2``).
 
     Returns
     -------
     SparseStairs
     """
+    sp = dataclasses.replace(params or SparseStairParams(), **overrides)
     if xyz.ndim != 2 or xyz.shape[1] != 3:
         raise ValueError(f"xyz must have shape (N, 3), got {xyz.shape}")
-    if face_edge_m is not None and not face_edge_m >= 0:
-        raise ValueError(f"face_edge_m must be >= 0 m or None, got {face_edge_m}")
-    if not (0 < riser_min_m < riser_max_m) or not (0 < going_min_m < going_max_m):
-        raise ValueError("riser and going ranges must be positive and increasing")
+    sp.validate()
     n = len(xyz)
     idx = np.flatnonzero(candidate)
-    if len(idx) < min_points:
+    if len(idx) < sp.min_points:
         return _no_stairs(n)
     p = xyz[idx]
     # 1. steep, rough cells joined into candidates
-    cands = _steep_candidates(xyz, p, cell_m, slope_min, slope_max, rough_min_m, rough_max_m, avoid, avoid_distance_m)
+    cands = _steep_candidates(xyz, p, sp.cell_m, sp.slope_min, sp.slope_max, sp.rough_min_m, sp.rough_max_m, avoid,
+                              sp.avoid_distance_m)
     if cands is None:
         return _no_stairs(n)
     floor = floor_points(p)
-    goings = np.arange(going_min_m, going_max_m + 1e-9, 0.005)
+    goings = np.arange(sp.going_min_m, sp.going_max_m + 1e-9, 0.005)
     found = _Found.empty(len(p))
     for c in range(1, cands.n + 1):  # a loop over candidates (a few per street), not points
         members = cands.members(c)
-        if cands.area[c] < min_area_m2 or len(members) < min_points or cands.touches[c]:
+        if cands.area[c] < sp.min_area_m2 or len(members) < sp.min_points or cands.touches[c]:
             continue
         ga, gb = cands.grad_a[c], cands.grad_b[c]
         s = np.hypot(ga, gb)
-        if not (slope_min <= s <= slope_max):
+        if not (sp.slope_min <= s <= sp.slope_max):
             continue
         # 2. the profile
         fitted = _candidate_profile(p[members, :2], p[members, 2], floor[members], np.array([ga, gb]) / s, s, goings,
-                                    riser_min_m, riser_max_m, going_min_m, going_max_m, riser_tolerance_m,
-                                    tread_tolerance_m, refine_direction)
+                                    sp.riser_min_m, sp.riser_max_m, sp.going_min_m, sp.going_max_m,
+                                    sp.riser_tolerance_m, sp.tread_tolerance_m, sp.refine_direction)
         if fitted is None:
             continue
         fit, g, u = fitted
         # 3. acceptance: most points on the profile, risers that hold points off the levels
-        ks = _risers_holding_points(fit, p[members], g, tread_tolerance_m)
-        if fit.share < min_on_profile or len(ks) < min_risers:
+        ks = _risers_holding_points(fit, p[members], g, sp.tread_tolerance_m)
+        if fit.share < sp.min_on_profile or len(ks) < sp.min_risers:
             continue
         # 4. labels
-        _label_flight(found, p, members, fit, g, u, ks, riser_tolerance_m, tread_tolerance_m, face_edge_m,
-                      porch_max_depth_m, extend_to_footprint)
+        _label_flight(found, p, members, fit, g, u, ks, sp.riser_tolerance_m, sp.tread_tolerance_m, sp.face_edge_m,
+                      sp.porch_max_depth_m, sp.extend_to_footprint)
     return found.result(idx, n)

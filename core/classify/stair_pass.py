@@ -15,8 +15,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .. import classes as C
-from . import geometric, segmentation as seg
-from .sparse_stairs import detect_sparse_stairs
+from . import geometric
+from . import segmentation as seg
+from .sparse_stairs import SparseStairParams, detect_sparse_stairs
 from .stairs import StairParams, detect_stairs
 
 __all__ = ["find_stairs", "continue_stairs", "unclaimed_stair_points", "add_stairs"]
@@ -59,9 +60,7 @@ def find_stairs(xyz, cls, labels, params, wall=None):
 
 def _sparse(xyz, cand, params, avoid):
     """The step-profile stairs among *cand* (core/classify/sparse_stairs.py)."""
-    return detect_sparse_stairs(xyz, cand, riser_min_m=params.stair_riser_min_m, riser_max_m=params.stair_riser_max_m,
-                                min_on_profile=params.sparse_stair_min_fit, porch_max_depth_m=params.stair_landing_max_m,
-                                avoid=avoid, face_edge_m=params.sparse_stair_face_edge_m)
+    return detect_sparse_stairs(xyz, cand, avoid=avoid, params=SparseStairParams.from_classifier(params))
 
 
 def _sparse_passes(xyz, cls, labels, params, wall, avoid):
@@ -82,8 +81,8 @@ def _sparse_passes(xyz, cls, labels, params, wall, avoid):
         n_sparse += sparse.n_stairs
         n_tread += int(sparse.tread.sum())
         n_riser += int(sparse.riser.sum())
-        fits += [f"{k} risers of {f['riser_m'] * 100:.1f} cm, going {f['going_m'] * 100:.0f} cm, "
-                 f"{f['share'] * 100:.0f} % of points on the profile"
+        fits += [f"{k} risers of {f.riser_m * 100:.1f} cm, going {f.going_m * 100:.0f} cm, "
+                 f"{f.share * 100:.0f} % of points on the profile"
                  for k, f in zip(sparse.risers_per_stair, sparse.profiles)]
     msg = f"; {n_sparse} sparse stair(s) fitted by a step profile"
     if n_sparse:

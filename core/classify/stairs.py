@@ -37,6 +37,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from ..geometry import grid_levels, group_sorted, reach_offsets
+from .height_map import fill_empty, low_surface
 
 __all__ = ["StairDetection", "StairParams", "detect_stairs"]
 
@@ -66,36 +67,6 @@ class StairDetection:
     stair: np.ndarray
     n_stairs: int
     risers_per_stair: list
-
-
-def _low_surface(ij, z, shape, percentile, max_spread_m):
-    """Low percentile of z per cell (robust lowest surface) and whether a cell holds points.
-
-    Cells whose points spread over more than *max_spread_m* in z (10th to 90th percentile)
-    hold a step edge or a wall: they are left empty, so a level does not creep up a face
-    from one step to the next. Returns the grid (nan where empty) and the occupied mask.
-    """
-    cells, start, count, zs = group_sorted(ij[:, 0] * shape[1] + ij[:, 1], z)
-    low = zs[start + np.floor(percentile / 100.0 * (count - 1)).astype(np.int64)]
-    p10 = zs[start + np.floor(0.1 * (count - 1)).astype(np.int64)]
-    p90 = zs[start + np.ceil(0.9 * (count - 1)).astype(np.int64)]
-    grid = np.full(shape[0] * shape[1], np.nan)
-    flat = (p90 - p10) <= max_spread_m
-    grid[cells[flat]] = low[flat]
-    occupied = np.zeros(shape[0] * shape[1], bool)
-    occupied[cells] = True
-    return grid.reshape(shape), occupied.reshape(shape)
-
-
-def _fill_empty(grid, occupied, fill_cells):
-    """In place: empty cells (no point at all) within *fill_cells* of a measured cell take
-    its height (sparse treads and pavement far from the scanner). Occupied cells left
-    empty by the spread test hold a face and stay empty, a barrier between levels."""
-    if fill_cells <= 0:
-        return
-    dist, (ii, jj) = ndimage.distance_transform_edt(~np.isfinite(grid), return_indices=True)
-    fill = ~occupied & (dist <= fill_cells)
-    grid[fill] = grid[ii[fill], jj[fill]]
 
 
 def _shifted(a, di, dj, fill):
@@ -388,8 +359,8 @@ def _raster_levels(p, sp):
     origin = np.floor(p[:, :2].min(axis=0) / cell_m) * cell_m
     ij = np.floor((p[:, :2] - origin) / cell_m).astype(np.int64)
     shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
-    grid, occupied = _low_surface(ij, p[:, 2], shape, sp.percentile, sp.cell_max_spread_m)
-    _fill_empty(grid, occupied, sp.fill_cells)
+    grid, occupied = low_surface(ij, p[:, 2], shape, sp.percentile, sp.cell_max_spread_m)
+    fill_empty(grid, occupied, sp.fill_cells)
     level, n_levels = grid_levels(grid, sp.level_tolerance_m, reach=sp.reach_cells)
     if sp.fragment_reach_cells and n_levels >= 2:
         level, n_levels = _join_fragments(level, n_levels, grid, sp.fragment_reach_cells, sp.fragment_max_cells,

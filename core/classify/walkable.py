@@ -18,7 +18,7 @@ Complexity: O(N log N) (sorts), O(C reach^2) for the levels over the C cells.
 import numpy as np
 
 from ..geometry import floor_points, grid_levels
-from .stairs import _fill_empty, _low_surface
+from .height_map import fill_empty, low_surface
 
 __all__ = ["walkable_levels", "treads_on_walkable_levels"]
 
@@ -73,11 +73,11 @@ def walkable_levels(xyz, candidate, walkable, cell_m=0.1, tolerance_m=0.03, reac
     ij = np.floor((p[:, :2] - origin) / cell_m).astype(np.int64)
     shape = (int(ij[:, 0].max()) + 2, int(ij[:, 1].max()) + 2)
     floor = floor_points(p)
-    grid, _ = _low_surface(ij[floor], p[floor, 2], shape, 10.0, cell_max_spread_m)
+    grid, _ = low_surface(ij[floor], p[floor, 2], shape, 10.0, cell_max_spread_m)
     # cells holding only faces stay empty (a barrier between levels); truly empty ones fill
     occupied = np.zeros(shape, bool)
     occupied[ij[:, 0], ij[:, 1]] = True
-    _fill_empty(grid, occupied, fill_cells)
+    fill_empty(grid, occupied, fill_cells)
     level, n_levels = grid_levels(grid, tolerance_m, reach=reach)
     if n_levels == 0:
         return out

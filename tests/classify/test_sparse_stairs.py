@@ -39,8 +39,8 @@ def test_sparse_stairs_fit_a_far_staircase():
     found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
     assert found.n_stairs == 1 and found.risers_per_stair == [7]
     fit = found.profiles[0]
-    assert abs(fit["riser_m"] - 0.142) <= 0.01 and abs(fit["going_m"] - 0.34) <= 0.02
-    assert fit["ascent_xy"][0] > 0.95  # up the stair, along +x
+    assert abs(fit.riser_m - 0.142) <= 0.01 and abs(fit.going_m - 0.34) <= 0.02
+    assert fit.ascent_xy[0] > 0.95  # up the stair, along +x
     for code, got in ((C.RISER, found.riser), (C.TREAD, found.tread)):
         f1 = 2 * np.sum(got & (true == code)) / (got.sum() + (true == code).sum())
         assert f1 > 0.8, (code, f1)
@@ -58,7 +58,7 @@ def test_sparse_stairs_direction_from_the_risers():
         before = detect_sparse_stairs(xyz, np.ones(len(xyz), bool), refine_direction=False,
                                       extend_to_footprint=False)
         assert found.n_stairs == 1 and found.risers_per_stair == [7]
-        assert abs(found.profiles[0]["ascent_xy"][1]) < 0.005, found.profiles[0]["ascent_xy"]
+        assert abs(found.profiles[0].ascent_xy[1]) < 0.005, found.profiles[0].ascent_xy
         assert found.riser[riser].mean() > 0.98, (seed, found.riser[riser].mean())
         assert (found.riser & riser).sum() / found.riser.sum() > 0.9
         assert before.riser[riser].mean() < 0.95  # 0.89 found, or no stair at all
@@ -107,7 +107,7 @@ def test_sparse_stairs_narrow_flight_going_from_the_profile():
     found = detect_sparse_stairs(xyz, np.ones(len(xyz), bool))
     assert found.n_stairs == 1 and found.risers_per_stair == [4]
     fit = found.profiles[0]
-    assert abs(fit["going_m"] - 0.30) <= 0.01 and abs(fit["riser_m"] - 0.16) <= 0.01
+    assert abs(fit.going_m - 0.30) <= 0.01 and abs(fit.riser_m - 0.16) <= 0.01
     f1 = 2 * np.sum(found.riser & (true == C.RISER)) / (found.riser.sum() + (true == C.RISER).sum())
     assert f1 > 0.8
 
