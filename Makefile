@@ -2,7 +2,7 @@
 PY := .venv/bin/python -P
 DEMO_DIR ?= demo_output
 
-.PHONY: setup demo test clean
+.PHONY: setup demo test lint clean
 
 setup:
 	@bash scripts/setup.sh
@@ -19,7 +19,11 @@ demo: setup
 		echo "  $(abspath $(DEMO_DIR))/$$f"; done
 	@echo "Open report.html in a browser, or accessibility.gpkg in QGIS."
 
-test: setup
+# the linter first (pyproject.toml: pycodestyle, pyflakes, import order, naming), then the suite
+lint: setup
+	.venv/bin/ruff check .
+
+test: lint
 	QT_QPA_PLATFORM=offscreen .venv/bin/pytest
 
 clean:
