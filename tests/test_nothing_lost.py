@@ -103,13 +103,8 @@ def _same_records(src, out):
         assert out_crs.to_epsg() == src_crs.to_epsg() and out_crs.equals(src_crs, ignore_axis_order=True)
 
 
-def assert_nothing_lost(src, out, classes=None, region=None):
-    """*out* (the classified file, read with laspy) has every point and dimension of *src* (the
-    input file, read with laspy) in the same order, with only the documented conversions.
-
-    *classes* / *region*: what was given to the writer, when known; otherwise the classes are
-    only checked to be Urban Ground codes.
-    """
+def _same_header(src, out):
+    """Point count, LAS 1.4, the documented point format, the input's scales and offsets."""
     n = len(src.points)
     assert len(out.points) == n, f"{len(out.points)} points written, the input has {n}"
     assert out.header.point_count == n
@@ -119,21 +114,20 @@ def assert_nothing_lost(src, out, classes=None, region=None):
     np.testing.assert_array_equal(out.header.scales, src.header.scales)
     np.testing.assert_array_equal(out.header.offsets, src.header.offsets)
 
-    sa, oa = src.points.array, out.points.array
-    src_dims = list(src.point_format.dimension_names)
-    out_dims = list(out.point_format.dimension_names)
 
+def _same_dimensions(src, out):
+    """The coordinates and every input dimension but the classification, as stored
+    (``scan_angle_rank`` as its ``scan_angle``)."""
+    sa, oa = src.points.array, out.points.array
+    out_dims = list(out.point_format.dimension_names)
     # coordinates: the stored integers, and the scaled coordinates (same scales and offsets)
     for axis in "XYZ":
         _same_field(axis, sa[axis], oa[axis])
     for axis in "xyz":
         np.testing.assert_array_equal(np.asarray(out[axis]), np.asarray(src[axis]), err_msg=axis)
-
-    for name in src_dims:
-        if name in "XYZ":
-            continue
-        if name == "classification":
-            continue  # below
+    for name in src.point_format.dimension_names:
+        if name in "XYZ" or name == "classification":
+            continue  # the classification: _same_classes
         if name == "scan_angle_rank":
             rank = np.asarray(src.scan_angle_rank, dtype=np.float64)
             angle = np.asarray(out.scan_angle)
@@ -148,7 +142,10 @@ def assert_nothing_lost(src, out, classes=None, region=None):
         else:  # a bit field (returns, flags, 5-bit classification...)
             _same_field(name, src[name], out[name])
 
-    # the extra dimensions: same names, types, scales, offsets and descriptions, then ours
+
+def _same_extra_dimensions(src, out):
+    """The extra dimensions: the input's with their names, types, scales, offsets and
+    descriptions, then ours (``original_classification`` when the input has classes, ``region``)."""
     src_extra = {d.name: d for d in src.point_format.extra_dimensions}
     out_extra = {d.name: d for d in out.point_format.extra_dimensions}
     for name, d in src_extra.items():
@@ -159,33 +156,54 @@ def assert_nothing_lost(src, out, classes=None, region=None):
             assert (a is None) == (b is None), f"{name}.{attr}: {b}, input {a}"
             if a is not None:
                 np.testing.assert_array_equal(b, a, err_msg=f"{name}.{attr}")
-    src_classes = np.asarray(src.classification)
-    has_classes = bool(np.any(src_classes != 0))
+    has_classes = bool(np.any(np.asarray(src.classification) != 0))
     expected_extra = list(src_extra) + ([ORIGINAL] if has_classes else []) + [REGION]
     assert list(out_extra) == expected_extra
 
-    # classification: ours; the input's in original_classification
+
+def _same_classes(src, out, classes, region):
+    """The classification is ours (*classes* when given), the input's is kept in
+    ``original_classification``, ``region`` is int32 (*region* when given)."""
+    oa = out.points.array
+    src_classes = np.asarray(src.classification)
     got = np.asarray(out.classification)
     if classes is not None:
         np.testing.assert_array_equal(got, classes, err_msg="classification")
     else:
         assert set(np.unique(got).tolist()) <= set(OUR_CLASSES.tolist()), np.unique(got)
-    if has_classes:
+    if np.any(src_classes != 0):
         assert oa.dtype[ORIGINAL] == np.uint8
         np.testing.assert_array_equal(oa[ORIGINAL], src_classes, err_msg=ORIGINAL)
     assert oa.dtype[REGION] == np.int32
     if region is not None:
         np.testing.assert_array_equal(oa[REGION], region, err_msg=REGION)
 
-    _same_records(src, out)
 
-    # what the input format lacks is zero, not noise
-    for name in out_dims:
+def _lacking_is_zero(src, out):
+    """What the input format lacks is zero in the output, not noise."""
+    src_dims = list(src.point_format.dimension_names)
+    out_extra = {d.name for d in out.point_format.extra_dimensions}
+    for name in out.point_format.dimension_names:
         if name in src_dims or name in out_extra or name in ("classification",):
             continue
         if name == "scan_angle" and "scan_angle_rank" in src_dims:
             continue
         assert not np.any(np.asarray(out[name])), f"{name} (not in the input format) is not zero"
+
+
+def assert_nothing_lost(src, out, classes=None, region=None):
+    """*out* (the classified file, read with laspy) has every point and dimension of *src* (the
+    input file, read with laspy) in the same order, with only the documented conversions.
+
+    *classes* / *region*: what was given to the writer, when known; otherwise the classes are
+    only checked to be Urban Ground codes.
+    """
+    _same_header(src, out)
+    _same_dimensions(src, out)
+    _same_extra_dimensions(src, out)
+    _same_classes(src, out, classes, region)
+    _same_records(src, out)
+    _lacking_is_zero(src, out)
 
 
 # --------------------------------------------------------------------------------------------
