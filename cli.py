@@ -98,10 +98,10 @@ def _cmd_classify(args):
     res = classify_scan(args.input, args.output, trajectory=args.trajectory, params=params, tile_m=args.tile_m,
                         overlap_m=args.overlap_m, scheduler=args.scheduler, progress=_Progress("classifying"),
                         on_guard=guard, overwrite=args.overwrite)
-    for msg in res["messages"]:
+    for msg in res.messages:
         print(f"note: {msg}", file=sys.stderr)
-    _print_counts(res["class_counts"], res["points"], res["seconds"], args.output,
-                  f" in {res['strips']} strips" if res["strips"] else "")
+    _print_counts(res.class_counts, res.points, res.total_seconds, args.output,
+                  f" in {res.strips} strips" if res.strips else "")
     return 0
 
 

@@ -20,7 +20,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 
@@ -31,7 +30,7 @@ mode = sys.argv[1]
 if mode == "strips":
     from urban_ground.core.stream import classify_large
     r = classify_large(sys.argv[2], sys.argv[3], trajectory=sys.argv[4], tile_m=60.0, overlap_m=5.0)
-    info = {"strips": r["strips"], "regions_joined": r["regions_joined"], "passes": r["seconds"]}
+    info = {"strips": r.strips, "regions_joined": r.regions_joined, "passes": r.seconds}
 else:
     from urban_ground.core.classify import classify_file
     classify_file(sys.argv[2], sys.argv[3], trajectory=sys.argv[4])
@@ -109,7 +108,7 @@ def main():
     args = ap.parse_args()
     import laspy
 
-    from urban_ground.core.stream import _strip_edges
+    from urban_ground.core.stream import strip_edges
 
     os.makedirs(args.workdir, exist_ok=True)
     big, traj = _write_big(args.workdir, args.parts, args.part_length_m)
@@ -123,7 +122,8 @@ def main():
           f"peak RSS {strips['peak_rss_mb']:.0f} MB, {strips['strips']} strips", flush=True)
 
     # the cut: a window in the middle of the file, written in file order
-    axis, origin, _ = _strip_edges(header, 60.0)
+    edges = strip_edges(header, 60.0)
+    axis, origin = edges.axis, edges.origin
     lo_all, hi_all = header.mins[axis], header.maxs[axis]
     mid = 0.5 * (lo_all + hi_all)
     lo, hi = mid - args.cut_m / 2, mid + args.cut_m / 2

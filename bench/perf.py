@@ -50,8 +50,8 @@ else:
     from urban_ground.core.stream import classify_large
     del cloud
     r = classify_large(scene, out, trajectory=traj, tile_m=float(strip_m), overlap_m=5.0)
-    rec["stages"] = {k: round(v, 3) for k, v in r["seconds"].items()}
-    rec["strips"] = r["strips"]
+    rec["stages"] = {k: round(v, 3) for k, v in r.seconds.items()}
+    rec["strips"] = r.strips
     rec["strip_m"] = float(strip_m)
     cloud = read_cloud(out)
     cls = np.asarray(cloud.las.classification)
@@ -73,8 +73,8 @@ from urban_ground.core.parallel import pipeline_memory
 xyz = cloud.xyz
 # the floor under the pipeline's own conditions (core.parallel.pipeline_memory: small
 # pages, freed memory reused) and knn's chunk of queries
-# (with numpy's huge page request and 500 000 per chunk it took 10 s here, where the
-# pipeline's identical first search took 6.7 s, which flattered the ratio)
+# (without them the floor would be slower than the pipeline's own identical first search,
+# which would flatter the ratio)
 chunk = inspect.signature(knn).parameters["chunk"].default
 with pipeline_memory():
     t0 = time.perf_counter()
@@ -154,7 +154,8 @@ def main():
           f"{'/floor':>6} {'pts/s':>9} {'us/pt':>6} {'growth':>6} {'RSS MB':>7} {'x paper':>7}")
     for r in rows:
         print(f"{r['size_m_points']:>5g}M {r['points']:>10d} {r['mode']:>7} {r['classify_s']:>10.1f} "
-              f"{r['extract_s'] if r['extract_s'] is not None else float('nan'):>9.1f} {r['floor_s']:>8.1f} {r['ratio_to_floor']:>6.2f} {r['points_per_s']:>9.0f} "
+              f"{r['extract_s'] if r['extract_s'] is not None else float('nan'):>9.1f} {r['floor_s']:>8.1f} "
+              f"{r['ratio_to_floor']:>6.2f} {r['points_per_s']:>9.0f} "
               f"{r['us_per_point']:>6.1f} {r['cost_growth_vs_ref']:>6.2f} {r['peak_rss_mb']:>7.0f} "
               f"{paper_fastest_us / r['us_per_point']:>7.1f}")
     print()

@@ -222,9 +222,9 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
                                 overlap_m=overlap_m, scheduler=scheduler, progress=stages, worker=worker,
                                 on_guard=lambda reason: messages.append(
                                     f"{reason}: classified in {default_strip_m(inputs[0], overlap_m):g} m strips"))
-            messages += res["messages"]
-            if res["strips"]:
-                messages.append(f"classified in {res['strips']} strips; {res['regions_joined']} regions joined "
+            messages += res.messages
+            if res.strips:
+                messages.append(f"classified in {res.strips} strips; {res.regions_joined} regions joined "
                                 f"across their borders")
         else:
             from .executor import run_tasks
@@ -246,7 +246,7 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
 
         stages.begin("extract")
         std = load_standard(standard)  # a bad profile is reported before the cloud is read
-        strip_m = res.get("strip_m") if len(inputs) == 1 and res["strips"] else None
+        strip_m = res.strip_m if len(inputs) == 1 and res.strips else None
         if strip_m:
             # a scan classified in strips is extracted in strips too (stitched at their
             # borders), and the class raster read in chunks: memory stays set by the strip

@@ -17,6 +17,7 @@ region), whatever the file size. Strips, not a 2-D grid, because the classifier 
 street under the trajectory in every tile and a strip across a street always holds it.
 Complexity O(N) I/O plus the classifier's cost per strip.
 """
+import dataclasses
 import glob
 import os
 import shutil
@@ -25,61 +26,132 @@ import time
 
 import laspy
 import numpy as np
+from scipy import sparse
+from scipy.sparse import csgraph
 
+from . import classes as C
+from .classify import classify_cloud, classify_file
 from .errors import InputError, OutputError
+from .executor import run_tasks
+from .io import read_cloud, read_header
 from .io.atomic import atomic_output, check_output_path
-from .io.las import DECODE_ERRORS
+from .io.las import DECODE_ERRORS, LAS_SUFFIXES, ClassifiedLayout, header_crs_wkt, local_origin, not_las_error
+from .io.memory import MEMORY_SHARE, available_memory_mb, memory_needed_mb
+from .progress import span
+from .worker import run_in_worker
 
-__all__ = ["classify_scan", "classify_large", "classify_strip", "memory_needed_mb", "available_memory_mb",
-           "too_big_for_memory", "DEFAULT_STRIP_M", "default_strip_m"]
+__all__ = ["ScanResult", "StripEdges", "StripSplit", "classify_scan", "classify_large", "classify_strip",
+           "split_strips", "strip_edges", "too_big_for_memory", "DEFAULT_STRIP_M", "default_strip_m"]
 
-_LAS_SUFFIXES = (".las", ".laz")
-#: peak memory of the in-memory classifier per point (bench/perf.json: 1.22 KB at 1.6 M
-#: points, 1.18 KB at 5 M), with a margin
-_BYTES_PER_POINT = 1400
-#: share of the available memory a run may plan to use
-_MEMORY_SHARE = 0.8
 #: strip width when strips are used without one being given: about 1.7 M points of a
 #: street scan (2.4 GB peak). Each strip also reads its *overlap_m* of context on both
-#: sides, which 120 m strips pay with 8 % more points and 60 m strips with 17 %
-#: (bench/perf.py --sizes 16 --strip-m: 16.4 M points in 337 s against 382 s).
+#: sides, which 120 m strips pay with 8 % more points and 60 m strips with 17 %, so the
+#: wider strips are faster where memory allows them.
 #: :func:`default_strip_m` narrows it for a scan too dense for this machine's memory.
 DEFAULT_STRIP_M = 120.0
 #: the narrowest strip :func:`default_strip_m` chooses
 _MIN_STRIP_M = 15.0
 
 
-def memory_needed_mb(n_points):
-    """Estimated peak memory (MB) of classifying *n_points* in one piece."""
-    return 200.0 + n_points * _BYTES_PER_POINT / 2 ** 20
+@dataclasses.dataclass
+class ScanResult:
+    """What classifying one scan gave (:func:`classify_scan`, :func:`classify_large`).
+
+    Attributes
+    ----------
+    points : int
+        Points classified (all of the file's).
+    class_counts : ndarray, shape (256,), int64
+        Points per class code.
+    messages : list of str
+        The classifier's messages (in strips, each prefixed by its strip).
+    strips : int
+        Strips the scan was classified in; 0: in one piece.
+    strip_m : float or None
+        Strip width (m) when in strips.
+    regions_joined : int
+        Regions merged across strip borders.
+    seconds : dict str -> float
+        Wall seconds of each stage: the classifier's stages in one piece; split, classify,
+        stitch and write in strips.
+    guard : str or None
+        Why strips were chosen without being asked (the memory guard), or None.
+    """
+
+    points: int
+    class_counts: np.ndarray
+    messages: list
+    strips: int = 0
+    strip_m: float | None = None
+    regions_joined: int = 0
+    seconds: dict = dataclasses.field(default_factory=dict)
+    guard: str | None = None
+
+    @property
+    def total_seconds(self):
+        """Wall seconds of all stages."""
+        return sum(self.seconds.values())
 
 
-def available_memory_mb():
-    """Memory this process can still use (MB): ``URBAN_GROUND_MEMORY_MB`` if set, else the
-    kernel's MemAvailable (None where unknown)."""
-    env = os.environ.get("URBAN_GROUND_MEMORY_MB", "").strip()
-    if env:
-        try:
-            return float(env)
-        except ValueError:
-            raise InputError(f"URBAN_GROUND_MEMORY_MB must be a number of megabytes, not {env!r}") from None
-    try:
-        with open("/proc/meminfo") as fh:
-            for line in fh:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) / 1024.0
-    except OSError:
-        return None
-    return None
+@dataclasses.dataclass(frozen=True)
+class StripEdges:
+    """Where the strips of a file lie: *count* strips of *width* (m) across *axis* from *origin*.
+
+    Attributes
+    ----------
+    axis : int
+        0: strips across x, 1: across y (the file's longer horizontal side).
+    origin : float
+        Lower border of the first strip (CRS units), a whole multiple of *width*, so that
+        any cut of the file gets the same strips.
+    count : int
+        Number of strips; the first and the last also own every point beyond them.
+    width : float
+        Strip width (m).
+    """
+
+    axis: int
+    origin: float
+    count: int
+    width: float
+
+
+@dataclasses.dataclass
+class StripSplit:
+    """The strips :func:`split_strips` wrote, in order along the axis (only strips with points).
+
+    Attributes
+    ----------
+    paths : list of str
+        Strip files (uncompressed LAS, the file's point format, scales and offsets).
+    index_paths : list of str
+        Beside each strip, the file index (int64) of each of its points: owned points as
+        ``i``, points of the overlap buffer as ``-(i + 1)``.
+    numbers : list of int
+        Each strip's number along the axis (0 .. ``edges.count - 1``).
+    edges : StripEdges
+    n_points : int
+        Points of the file.
+    has_classes : bool
+        Whether any point of the file has a non-zero classification.
+    header : laspy.LasHeader
+        The file's header.
+    """
+
+    paths: list
+    index_paths: list
+    numbers: list
+    edges: StripEdges
+    n_points: int
+    has_classes: bool
+    header: laspy.LasHeader
 
 
 def too_big_for_memory(path):
     """A one-line reason when classifying *path* in one piece would not fit in memory, else None."""
-    from .io import read_header
-
     n = read_header(path).point_count
     need, have = memory_needed_mb(n), available_memory_mb()
-    if have is None or need <= _MEMORY_SHARE * have:
+    if have is None or need <= MEMORY_SHARE * have:
         return None
     return (f"'{os.path.basename(os.fspath(path))}' has {n} points: classifying it in one piece needs about "
             f"{need / 1024:.1f} GB, more than the {have / 1024:.1f} GB available")
@@ -88,10 +160,8 @@ def too_big_for_memory(path):
 def default_strip_m(path, overlap_m=5.0):
     """Strip width (m) for *path* when none is given: :data:`DEFAULT_STRIP_M`, halved (down
     to 15 m) while a strip of the file's mean density along its longer side, with its
-    context, would need more than the memory available (:func:`memory_needed_mb`).
+    context, would need more than the memory available (:func:`~urban_ground.core.io.memory.memory_needed_mb`).
     Halving keeps the strips' borders on whole multiples of the wider width."""
-    from .io import read_header
-
     header = read_header(path)
     lo, hi = np.asarray(header.mins[:2], dtype=np.float64), np.asarray(header.maxs[:2], dtype=np.float64)
     length_m = max(float(np.max(hi - lo)), 1e-9)
@@ -99,19 +169,30 @@ def default_strip_m(path, overlap_m=5.0):
     width = DEFAULT_STRIP_M
     while have is not None and width / 2 >= max(_MIN_STRIP_M, 2 * overlap_m + 1e-9):
         points = header.point_count * min(1.0, (width + 2 * overlap_m) / length_m)
-        if memory_needed_mb(points) <= _MEMORY_SHARE * have:
+        if memory_needed_mb(points) <= MEMORY_SHARE * have:
             break
         width /= 2
     return width
 
 
-def _strip_edges(header, tile_m):
-    """Axis (0: x, 1: y), origin and number of strips of *tile_m* across the longer side."""
+def strip_edges(header, tile_m):
+    """The strips of *tile_m* (m) across the longer horizontal side of a file with *header*.
+
+    Parameters
+    ----------
+    header : laspy.LasHeader
+    tile_m : float
+        Strip width, > 0.
+
+    Returns
+    -------
+    StripEdges
+    """
     lo, hi = np.asarray(header.mins[:2], dtype=np.float64), np.asarray(header.maxs[:2], dtype=np.float64)
     axis = int(np.argmax(hi - lo))
     origin = np.floor(lo[axis] / tile_m) * tile_m  # whole multiples: the same strips for any cut
     n = max(1, int(np.ceil((hi[axis] - origin) / tile_m + 1e-9)))
-    return axis, origin, n
+    return StripEdges(axis=axis, origin=origin, count=n, width=tile_m)
 
 
 def classify_strip(strip_path, trajectory, params, result_path, origin=None, progress=None):
@@ -123,11 +204,6 @@ def classify_strip(strip_path, trajectory, params, result_path, origin=None, pro
     Returns the classifier's messages. A strip the trajectory does not cross is classified
     without it (said in the messages).
     """
-    from .classify import classify_cloud
-    from .io import read_cloud
-
-    from . import classes as C
-
     cloud = read_cloud(strip_path, origin=origin)
     messages = []
     try:
@@ -149,67 +225,125 @@ def classify_strip(strip_path, trajectory, params, result_path, origin=None, pro
     return messages + list(res.messages)
 
 
-def _split(path, work, tile_m, overlap_m, chunk_points, progress):
-    """Pass 1: write the strips. Returns (strip paths, index paths, n points, has classes,
-    header, strip numbers): only the strips that got points, in order along the axis."""
-    from .io.las import _not_las
+class _StripWriters:
+    """The strip files :func:`split_strips` writes, each opened when its first point comes.
 
+    Parameters
+    ----------
+    work : str
+        Folder of the strip files.
+    header : laspy.LasHeader
+        The input's header (point format, scales, offsets, VLRs of every strip).
+    """
+
+    def __init__(self, work, header):
+        self.work, self.header = work, header
+        self.writers, self.index_files, self.paths = {}, {}, {}
+
+    def write(self, s, points, index):
+        """Append *points* and their file *index* (int64, buffer points as ``-(i + 1)``) to strip *s*."""
+        if s not in self.writers:
+            self.paths[s] = os.path.join(self.work, f"strip_{s:05d}.las")
+            self.writers[s] = laspy.open(self.paths[s], mode="w", header=_strip_header(self.header),
+                                         do_compress=False)
+            self.index_files[s] = open(os.path.join(self.work, f"strip_{s:05d}.idx"), "wb")
+        self.writers[s].write_points(points)
+        self.index_files[s].write(index.astype(np.int64).tobytes())
+
+    def close(self):
+        """Close every strip file and index file."""
+        for w in self.writers.values():
+            w.close()
+        for f in self.index_files.values():
+            f.close()
+
+
+def _write_chunk(points, start, edges, overlap_m, writers):
+    """Send one chunk's points to the strip that owns each and to the neighbour whose buffer
+    it lies in; *start*: the file index of its first point. Returns the chunk's length."""
+    u = np.asarray(points.x if edges.axis == 0 else points.y, dtype=np.float64)
+    owner = np.clip(np.floor((u - edges.origin) / edges.width).astype(np.int64), 0, edges.count - 1)
+    within = u - (edges.origin + owner * edges.width)
+    for shift in (0, -1, 1):  # the owner, then the buffers of the two neighbours
+        if shift == 0:
+            member = np.ones(len(u), dtype=bool)
+        elif shift < 0:
+            member = (within < overlap_m) & (owner > 0)
+        else:
+            member = (within > edges.width - overlap_m) & (owner < edges.count - 1)
+        strip = owner + shift
+        for s in np.unique(strip[member]):
+            sel = np.flatnonzero(member & (strip == s))
+            # owned points keep their index, buffer points are stored as -(i + 1)
+            idx = start + sel
+            writers.write(s, points[sel], idx if shift == 0 else -idx - 1)
+    return len(u)
+
+
+def split_strips(path, work, tile_m, overlap_m, chunk_points=1_000_000, progress=None):
+    """Pass 1: cut the LAS/LAZ at *path* into strips across its longer side, in one chunked pass.
+
+    Every point goes to the strip that owns it and, when it lies within *overlap_m* of a
+    border, to the neighbouring strip too, so each strip holds its surroundings.
+
+    Parameters
+    ----------
+    path : str
+    work : str
+        Folder for the strip files (``strip_00000.las`` and its ``.idx``).
+    tile_m : float
+        Strip width (m), > 0.
+    overlap_m : float
+        Context each strip gets beyond its borders (m), below ``tile_m / 2``.
+    chunk_points : int
+        Points read per chunk.
+    progress : callable(float), optional
+        The fraction of the file read; may raise ``Cancelled``.
+
+    Returns
+    -------
+    StripSplit
+
+    Raises
+    ------
+    InputError
+        The file is not LAS/LAZ, is damaged, or holds another number of points than its
+        header says.
+    """
     try:
         reader = laspy.open(path)
     except DECODE_ERRORS as exc:
-        raise _not_las(path, exc) from exc
+        raise not_las_error(path, exc) from exc
     with reader:
         header = reader.header
-        axis, origin, n_strips = _strip_edges(header, tile_m)
+        edges = strip_edges(header, tile_m)
         total = header.point_count
-        writers, index_files, paths = {}, {}, {}
+        writers = _StripWriters(work, header)
         has_classes = False
         start = 0
         try:
             for points in reader.chunk_iterator(chunk_points):
-                u = np.asarray(points.x if axis == 0 else points.y, dtype=np.float64)
-                owner = np.clip(np.floor((u - origin) / tile_m).astype(np.int64), 0, n_strips - 1)
-                within = u - (origin + owner * tile_m)
                 has_classes = has_classes or bool(np.any(np.asarray(points.classification) != 0))
-                for shift in (0, -1, 1):  # the owner, then the buffers of the two neighbours
-                    if shift == 0:
-                        member = np.ones(len(u), dtype=bool)
-                    elif shift < 0:
-                        member = (within < overlap_m) & (owner > 0)
-                    else:
-                        member = (within > tile_m - overlap_m) & (owner < n_strips - 1)
-                    strip = owner + shift
-                    for s in np.unique(strip[member]):
-                        sel = np.flatnonzero(member & (strip == s))
-                        if s not in writers:
-                            paths[s] = os.path.join(work, f"strip_{s:05d}.las")
-                            writers[s] = laspy.open(paths[s], mode="w", header=_strip_header(header),
-                                                    do_compress=False)
-                            index_files[s] = open(os.path.join(work, f"strip_{s:05d}.idx"), "wb")
-                        writers[s].write_points(points[sel])
-                        # owned points keep their index, buffer points are stored as -(i + 1)
-                        idx = start + sel
-                        index_files[s].write((idx if shift == 0 else -idx - 1).astype(np.int64).tobytes())
-                start += len(u)
+                start += _write_chunk(points, start, edges, overlap_m, writers)
                 if progress:
                     progress(start / max(total, 1))
         except DECODE_ERRORS as exc:
             raise InputError(f"Input '{path}' could not be read to the end ({exc}); copy or export it "
                              f"again.") from exc
         finally:
-            for w in writers.values():
-                w.close()
-            for f in index_files.values():
-                f.close()
+            writers.close()
     if start != total:
         raise InputError(f"Input '{path}' is truncated or its header is wrong: the header says {total} points, "
                          f"the file holds {start}; copy or export it again.")
-    order = sorted(paths)
-    return ([paths[s] for s in order], [paths[s][:-4] + ".idx" for s in order], total, has_classes, header,
-            [int(s) for s in order])
+    order = sorted(writers.paths)
+    return StripSplit(paths=[writers.paths[s] for s in order],
+                      index_paths=[writers.paths[s][:-4] + ".idx" for s in order],
+                      numbers=[int(s) for s in order], edges=edges, n_points=total, has_classes=has_classes,
+                      header=header)
 
 
 def _strip_header(header):
+    """A strip file's header: the input's point format, version, offsets, scales and VLRs."""
     out = laspy.LasHeader(point_format=header.point_format, version=header.version)
     out.offsets = header.offsets
     out.scales = header.scales
@@ -220,9 +354,6 @@ def _strip_header(header):
 
 def _stitch(n, index_paths, result_paths):
     """Pass 3: class and global region of every point (owner strip), regions joined across overlaps."""
-    from scipy import sparse
-    from scipy.sparse import csgraph
-
     cls = np.zeros(n, dtype=np.uint8)
     region = np.full(n, -1, dtype=np.int64)
     owned = np.zeros(n, dtype=bool)
@@ -259,9 +390,39 @@ def _stitch(n, index_paths, result_paths):
     return cls, out, offset - n_joined
 
 
+def _write_in_order(input_path, output_path, layout, cls, region, chunk_points, progress):
+    """Pass 4: write *output_path* (atomically) in the input's order with every dimension,
+    reading the input again chunk by chunk; its classes and regions from *cls*, *region*."""
+    n = len(cls)
+    with atomic_output(output_path) as tmp:
+        with laspy.open(input_path) as reader, laspy.open(
+                tmp, mode="w", header=layout.header, do_compress=output_path.lower().endswith(".laz")) as writer:
+            start = 0
+            for points in reader.chunk_iterator(chunk_points):
+                stop = start + len(points)
+                writer.write_points(layout.convert(points, cls[start:stop], region[start:stop]))
+                start = stop
+                if progress:
+                    progress(start / n)
+            if reader.header.evlrs:
+                writer.write_evlrs(reader.header.evlrs)
+
+
+def _check_strips(tile_m, overlap_m):
+    """Raise :class:`InputError` unless *tile_m* > 0 and 0 <= *overlap_m* < *tile_m* / 2."""
+    if not tile_m > 0:
+        raise InputError(f"tile_m must be > 0 m, got {tile_m}")
+    if not 0 <= overlap_m < tile_m / 2:
+        raise InputError(f"overlap_m must be between 0 and half the strip width ({tile_m / 2} m), got {overlap_m}")
+
+
 def classify_large(input_path, output_path, trajectory=None, params=None, tile_m=None, overlap_m=5.0,
                    scheduler=None, progress=None, overwrite=True, work_dir=None, chunk_points=1_000_000):
     """Classify a LAS/LAZ of any size strip by strip; write the classified cloud.
+
+    The four passes of the module's docstring: split (:func:`split_strips`), classify
+    (:func:`classify_strip` on each, :func:`~urban_ground.core.executor.run_tasks`),
+    stitch, write.
 
     Parameters
     ----------
@@ -286,72 +447,45 @@ def classify_large(input_path, output_path, trajectory=None, params=None, tile_m
 
     Returns
     -------
-    dict: points, strips, regions_joined (regions merged across strip borders), seconds (per
-    pass), class_counts ((256,) points per class code), messages
+    ScanResult
+        With ``seconds`` per pass (split, classify, stitch, write).
     """
-    from .executor import run_tasks
-    from .io.las import ClassifiedLayout, _header_crs_wkt, _local_origin
-
     if tile_m is None:
         tile_m = default_strip_m(input_path, overlap_m)
-    if not tile_m > 0:
-        raise InputError(f"tile_m must be > 0 m, got {tile_m}")
-    if not 0 <= overlap_m < tile_m / 2:
-        raise InputError(f"overlap_m must be between 0 and half the strip width ({tile_m / 2} m), got {overlap_m}")
+    _check_strips(tile_m, overlap_m)
     output_path = os.fspath(output_path)
-    if not output_path.lower().endswith(_LAS_SUFFIXES):
+    if not output_path.lower().endswith(LAS_SUFFIXES):
         raise OutputError(f"Output '{output_path}' must end in .las or .laz.")
     check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
-    from .io import read_header
-
     header = read_header(input_path)
     if header.point_count == 0:
         raise InputError(f"Input '{input_path}' holds no points (its header says 0); give a cloud with points.")
-    crs_wkt = _header_crs_wkt(header, input_path)
+    crs_wkt = header_crs_wkt(header, input_path)
     parent = work_dir or os.path.dirname(os.path.abspath(output_path))
     work = tempfile.mkdtemp(prefix=".urban_ground_strips_", dir=parent)
     seconds = {}
-
-    def part(lo, hi):
-        return (lambda f: progress(lo + (hi - lo) * f)) if progress else None
-
     try:
         t0 = time.perf_counter()
-        strips, indices, n, has_classes, header, _ = _split(input_path, work, tile_m, overlap_m, chunk_points,
-                                                            part(0.0, 0.1))
+        split = split_strips(input_path, work, tile_m, overlap_m, chunk_points, span(progress, 0.0, 0.1))
         seconds["split"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        results = [p[:-4] + ".npz" for p in strips]
-        # every strip in the file's own local frame
-        origin = _local_origin(header)
-        messages = run_tasks(classify_strip, [(p, trajectory, params, r, origin) for p, r in zip(strips, results)],
-                             scheduler=scheduler, progress=part(0.1, 0.9), task_progress=True)
+        results = [p[:-4] + ".npz" for p in split.paths]
+        origin = local_origin(split.header)  # every strip in the file's own local frame
+        messages = run_tasks(classify_strip, [(p, trajectory, params, r, origin) for p, r in zip(split.paths, results)],
+                             scheduler=scheduler, progress=span(progress, 0.1, 0.9), task_progress=True)
         seconds["classify"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        cls, region, joined = _stitch(n, indices, results)
+        cls, region, joined = _stitch(split.n_points, split.index_paths, results)
         seconds["stitch"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        layout = ClassifiedLayout(header, crs_wkt, has_classes)
-        write = part(0.95, 1.0)
-        with atomic_output(output_path) as tmp:
-            with laspy.open(input_path) as reader, laspy.open(
-                    tmp, mode="w", header=layout.header, do_compress=output_path.lower().endswith(".laz")) as writer:
-                start = 0
-                for points in reader.chunk_iterator(chunk_points):
-                    stop = start + len(points)
-                    writer.write_points(layout.convert(points, cls[start:stop], region[start:stop]))
-                    start = stop
-                    if write:
-                        write(start / n)
-                if reader.header.evlrs:
-                    writer.write_evlrs(reader.header.evlrs)
+        _write_in_order(input_path, output_path, ClassifiedLayout(split.header, crs_wkt, split.has_classes), cls,
+                        region, chunk_points, span(progress, 0.95, 1.0))
         seconds["write"] = time.perf_counter() - t0
     finally:
         shutil.rmtree(work, ignore_errors=True)
     log_lines = [f"strip {i + 1}: {m}" for i, msgs in enumerate(messages) for m in msgs]
-    return {"points": int(n), "strips": len(strips), "strip_m": float(tile_m), "regions_joined": int(joined),
-            "seconds": seconds,
-            "class_counts": np.bincount(cls, minlength=256), "messages": log_lines}
+    return ScanResult(points=int(split.n_points), class_counts=np.bincount(cls, minlength=256), messages=log_lines,
+                      strips=len(split.paths), strip_m=float(tile_m), regions_joined=int(joined), seconds=seconds)
 
 
 def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=None, overlap_m=5.0,
@@ -363,17 +497,15 @@ def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=
 
     Returns
     -------
-    dict: points, class_counts ((256,)), messages, strips (0: one piece), regions_joined,
-    seconds (wall), stage_seconds (the classifier's stages, one piece only), guard (the
-    reason strips were chosen without being asked, or None)
+    ScanResult
+        ``seconds``: the classifier's stages in one piece, the passes in strips; ``guard``:
+        the reason strips were chosen without being asked, or None.
 
     With *worker*, all of it runs in a separate Python process (core.worker): a native
     crash there is a :class:`~urban_ground.core.errors.WorkerCrashed` error here, and the
     partial output and strip folders it left are removed.
     """
     if worker:
-        from .worker import run_in_worker
-
         folder = os.path.dirname(os.path.abspath(output_path))
         stem, suffix = os.path.splitext(os.path.basename(output_path))
         kwargs = dict(input_path=input_path, output_path=output_path, trajectory=trajectory, params=params,
@@ -386,15 +518,12 @@ def classify_scan(input_path, output_path, trajectory=None, params=None, tile_m=
     if guard and on_guard:
         on_guard(guard)
     if tile_m or scheduler or guard:
-        t0 = time.perf_counter()
         res = classify_large(input_path, output_path, trajectory=trajectory, params=params,
                              tile_m=tile_m, overlap_m=overlap_m, scheduler=scheduler,
                              progress=progress, overwrite=overwrite)
-        return dict(res, seconds=time.perf_counter() - t0, stage_seconds={}, guard=guard)
-    from .classify import classify_file
-
+        return dataclasses.replace(res, guard=guard)
     result = classify_file(input_path, output_path, trajectory=trajectory, params=params, progress=progress,
                            overwrite=overwrite)
-    return {"points": len(result.classification), "class_counts": np.bincount(result.classification, minlength=256),
-            "messages": list(result.messages), "strips": 0, "regions_joined": 0,
-            "seconds": sum(result.seconds.values()), "stage_seconds": result.seconds, "guard": None}
+    return ScanResult(points=len(result.classification),
+                      class_counts=np.bincount(result.classification, minlength=256),
+                      messages=list(result.messages), seconds=dict(result.seconds))

@@ -14,12 +14,13 @@ import os
 import laspy
 import numpy as np
 
+from .classify import classify_file
 from .errors import InputError
+from .io import LAS_SUFFIXES
 from .io.atomic import atomic_output, check_output_path
 
-__all__ = ["TILE_SUFFIXES", "find_tiles", "cut_tiles", "classify_tile", "merge_classified"]
+__all__ = ["find_tiles", "cut_tiles", "classify_tile", "merge_classified"]
 
-TILE_SUFFIXES = (".las", ".laz")
 #: two points closer than this in x, y and z (and equal in gps_time) are the same point
 _KEY_RESOLUTION_M = 0.001
 
@@ -29,7 +30,7 @@ def find_tiles(folder):
     if not os.path.isdir(folder):
         raise InputError(f"Input folder '{folder}' does not exist; give a folder of LAS/LAZ tiles.")
     paths = sorted(os.path.join(folder, n) for n in os.listdir(folder)
-                   if n.lower().endswith(TILE_SUFFIXES) and not n.startswith("."))
+                   if n.lower().endswith(LAS_SUFFIXES) and not n.startswith("."))
     if not paths:
         raise InputError(f"Input folder '{folder}' holds no .las or .laz file; give a folder of tiles.")
     return paths
@@ -40,8 +41,6 @@ def classify_tile(path, output_path, trajectory=None, params=None, progress=None
 
     A module-level function so that Dask workers can run it (core/executor.py).
     """
-    from .classify import classify_file
-
     return list(classify_file(path, output_path, trajectory=trajectory, params=params, progress=progress).messages)
 
 
@@ -106,10 +105,10 @@ def _keep_deepest(xy, tile_of, order, run_start, run_length, boxes):
     Two tiles that share a point are told apart along the axis on which their centres lie
     farther apart (x for strips cut across x, y for strips across y, either for a grid):
     the copy whose tile's two sides on that axis are farther from the point wins. The
-    distance to the tile's centre, used before, counts the other axis too: where a
-    diagonal street makes one strip wider than its neighbour, a point 1.2 m inside one
-    strip and 2.8 m inside the other went to the first (tests/test_audit.py lost a stair
-    so). Of three or four copies (a grid's corners) the one with most wins is kept (ties:
+    distance to the tile's centre would count the other axis too: where a diagonal
+    street makes one strip wider than its neighbour, a point 1.2 m inside one strip and
+    2.8 m inside the other would go to the first, whose border cuts a stair it belongs
+    to. Of three or four copies (a grid's corners) the one with most wins is kept (ties:
     the earlier tile).
 
     Parameters

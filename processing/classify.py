@@ -154,10 +154,10 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
                         worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context),
                         on_guard=lambda reason: feedback.pushWarning(self.tr(
                             f"{reason}: classifying it in {default_strip_m(path):g} m strips (see the strip width).")))
-        for msg in res["messages"]:
+        for msg in res.messages:
             feedback.pushInfo(msg)
-        for stage, sec in res["stage_seconds"].items():
+        for stage, sec in res.seconds.items():
             feedback.pushDebugInfo(f"{stage}: {sec:.1f} s")
-        how = f" ({res['strips']} strips)" if res["strips"] else ""
-        feedback.pushInfo(self.tr(f"Wrote {res['points']} classified points{how} to {os.path.abspath(out)}"))
-        return {self.OUTPUT: out, "POINT_COUNT": res["points"]}
+        how = f" ({res.strips} strips)" if res.strips else ""
+        feedback.pushInfo(self.tr(f"Wrote {res.points} classified points{how} to {os.path.abspath(out)}"))
+        return {self.OUTPUT: out, "POINT_COUNT": res.points}

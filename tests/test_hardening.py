@@ -105,7 +105,7 @@ def test_worker_gives_the_in_process_result(base_scan, tmp_path):
                         progress=seen.append)
     here = []
     classify_scan(base_scan["laz"], tmp_path / "p.laz", trajectory=base_scan["trajectory"], progress=here.append)
-    assert res["points"] == len(laspy.read(base_scan["laz"]).points)
+    assert res.points == len(laspy.read(base_scan["laz"]).points)
     assert np.array_equal(laspy.read(tmp_path / "w.laz").classification, laspy.read(tmp_path / "p.laz").classification)
     # the worker forwards the same progress (thinned to steps of 0.2 %), ending where it ends here
     assert set(seen) <= set(here) and seen[-1] == here[-1] and np.all(np.diff(seen) >= 0)
@@ -228,4 +228,4 @@ def test_the_worker_resolves_relative_paths_like_the_caller(base_scan, tmp_path,
     shutil.copy(base_scan["laz"], tmp_path / "scene.laz")
     monkeypatch.chdir(tmp_path)
     res = classify_scan("scene.laz", "classified.laz", worker=True)
-    assert res["points"] == len(laspy.read(tmp_path / "classified.laz").points)
+    assert res.points == len(laspy.read(tmp_path / "classified.laz").points)

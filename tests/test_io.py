@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from urban_ground.core import InputError, OutputError
-from urban_ground.core.io import (OUTPUT_POINT_FORMAT, read_cloud, read_trajectory_csv,
-                                  write_classified)
+from urban_ground.core.io import OUTPUT_POINT_FORMAT, read_cloud, read_trajectory_csv, write_classified
 from urban_ground.core.io.las import ORIGINAL_CLASS_DIMENSION, REGION_DIMENSION
+from urban_ground.core.io.memory import available_memory_mb, memory_needed_mb, memory_to_read_mb
 
 
 def _assert_same_points(src, out):
@@ -202,6 +202,16 @@ def test_bad_trajectories(tmp_path, text, match):
     path.write_text(text)
     with pytest.raises(InputError, match=match):
         read_trajectory_csv(path)
+
+
+def test_memory_estimates(monkeypatch):
+    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", "512")
+    assert available_memory_mb() == 512.0
+    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", "lots")
+    with pytest.raises(InputError, match="URBAN_GROUND_MEMORY_MB"):
+        available_memory_mb()
+    assert memory_to_read_mb(2 ** 20, 10) == 34.0  # the records and float64 x, y, z
+    assert memory_needed_mb(0) == 200.0 and memory_needed_mb(2 ** 20) > memory_to_read_mb(2 ** 20, 34)
 
 
 def test_chunks_cover_the_file_in_order(tmp_path, las_file):

@@ -363,7 +363,7 @@ def test_classify_large_keeps_every_point_in_order(scenes, tmp_path):
     res = classify_large(paths["scene"], out_path, trajectory=paths["trajectory"], tile_m=8.0, overlap_m=3.0,
                          chunk_points=7_000)
     src, out = laspy.read(paths["scene"]), laspy.read(out_path)
-    assert res["strips"] >= 3 and res["points"] == len(src.points)
+    assert res.strips >= 3 and res.points == len(src.points)
     assert_nothing_lost(src, out)
 
 
@@ -409,7 +409,7 @@ def test_pipeline_keeps_random_fields_and_extra_bytes(scenes, rewritten, key, ru
         classify_file(src_path, out_path, trajectory=traj)
     else:
         res = classify_large(src_path, out_path, trajectory=traj, tile_m=8.0, overlap_m=3.0, chunk_points=9_000)
-        assert res["strips"] >= 3
+        assert res.strips >= 3
     src, out = laspy.read(src_path), laspy.read(out_path)
     assert np.any(np.asarray(src.classification) != 0)  # so original_classification is checked
     assert_nothing_lost(src, out)

@@ -9,7 +9,16 @@ from urban_ground.core import classes as C
 from urban_ground.core.classify import classify_file
 from urban_ground.core.errors import Cancelled, InputError
 from urban_ground.core.executor import run_tasks
-from urban_ground.core.stream import classify_large
+from urban_ground.core.io.memory import memory_needed_mb
+from urban_ground.core.stream import (
+    DEFAULT_STRIP_M,
+    StripSplit,
+    classify_large,
+    default_strip_m,
+    split_strips,
+    strip_edges,
+    too_big_for_memory,
+)
 
 
 @pytest.fixture(scope="module")
@@ -39,13 +48,35 @@ def test_strips_keep_every_point_in_order_with_every_dimension(small_scene, whol
     _, paths = small_scene
     res, las, _ = strips
     src = laspy.read(paths["scene"])
-    assert res["strips"] >= 3 and res["points"] == len(src.points) == len(las.points)
+    assert res.strips >= 3 and res.points == len(src.points) == len(las.points)
+    assert set(res.seconds) == {"split", "classify", "stitch", "write"} and res.strip_m == 10.0
     # the same output layout as the whole-file writer, and the input's values in every field
     assert list(las.point_format.dimension_names) == list(whole.point_format.dimension_names)
     for name in src.point_format.dimension_names:
         if name in ("classification", "scan_angle_rank"):
             continue
         np.testing.assert_array_equal(np.asarray(las[name]), np.asarray(src[name]), err_msg=name)
+
+
+def test_split_strips_gives_every_point_one_owner(small_scene, tmp_path):
+    """split_strips: every point of the file is owned by one strip (its index >= 0 there);
+    the other copies are buffer points within overlap_m of a border."""
+    _, paths = small_scene
+    split = split_strips(paths["scene"], str(tmp_path), 10.0, 3.0, chunk_points=20_000)
+    assert isinstance(split, StripSplit) and split.edges == strip_edges(split.header, 10.0)
+    assert len(split.paths) == len(split.index_paths) == len(split.numbers) >= 3
+    assert split.numbers == sorted(split.numbers) and split.numbers[-1] < split.edges.count
+    index = [np.fromfile(p, dtype=np.int64) for p in split.index_paths]
+    owned = np.concatenate([idx[idx >= 0] for idx in index])
+    np.testing.assert_array_equal(np.sort(owned), np.arange(split.n_points))
+    u = np.asarray(laspy.read(paths["scene"]).xyz[:, split.edges.axis])
+    for number, path, idx in zip(split.numbers, split.paths, index):
+        with laspy.open(path) as reader:
+            assert reader.header.point_count == len(idx)
+        buffer = -idx[idx < 0] - 1
+        lo = split.edges.origin + number * split.edges.width
+        outside = np.minimum(np.abs(u[buffer] - lo), np.abs(u[buffer] - (lo + split.edges.width)))
+        assert np.all(outside <= 3.0 + 1e-6)
 
 
 def test_strips_classify_like_the_whole_file(whole, strips):
@@ -56,7 +87,7 @@ def test_strips_classify_like_the_whole_file(whole, strips):
         assert abs(int((b == code).sum()) - int((a == code).sum())) <= 0.05 * (a == code).sum() + 50
     # the road is one region across the strip borders, not one per strip
     region = np.asarray(las.region)
-    assert res["regions_joined"] > 0
+    assert res.regions_joined > 0
     road_regions, sizes = np.unique(region[(b == C.ROAD) & (region >= 0)], return_counts=True)
     assert sizes.max() > 0.9 * (b == C.ROAD).sum()
 
@@ -154,7 +185,6 @@ def test_qgis_process_classify_in_strips(small_scene, whole, tmp_path, qgis_proc
 
 
 def test_a_file_too_big_for_memory_is_classified_in_strips(small_scene, tmp_path, cli, monkeypatch):
-    from urban_ground.core.stream import default_strip_m, memory_needed_mb, too_big_for_memory
 
     _, paths = small_scene
     n = laspy.open(paths["scene"]).header.point_count
@@ -177,8 +207,7 @@ def test_a_file_too_big_for_memory_is_classified_in_strips(small_scene, tmp_path
 def test_default_strip_width_narrows_for_a_dense_scan(tmp_path, monkeypatch, memory_mb, width_m):
     """120 m strips unless a strip of the file's mean density would not fit in the memory
     available; then halved, down to 15 m. 200 000 points over 1 km: a 120 m strip with its
-    2 x 5 m of context holds 26 000 points, about 235 MB by stream.memory_needed_mb."""
-    from urban_ground.core.stream import DEFAULT_STRIP_M, default_strip_m, memory_needed_mb
+    2 x 5 m of context holds 26 000 points, about 235 MB by io.memory.memory_needed_mb."""
 
     rng = np.random.default_rng(2)
     header = laspy.LasHeader(point_format=3, version="1.2")

@@ -1,9 +1,9 @@
 """The layers of a classified cloud of any size, strip by strip, stitched at the borders.
 
 The classified file is cut into strips across its longer side as the classifier's
-(core/stream.py: one chunked pass, every strip with *overlap_m* of context beyond its
-borders) and each strip's layers are extracted on their own, in the file's local frame.
-Then every strip keeps what it owns:
+(:func:`urban_ground.core.stream.split_strips`: one chunked pass, every strip with
+*overlap_m* of context beyond its borders) and each strip's layers are extracted on their
+own, in the file's local frame. Then every strip keeps what it owns:
 
 * stairs (with their steps) and ramps, compact objects, are kept by the strip that holds
   their centre; the overlap (10 m by default) gives each one its whole surroundings;
@@ -24,10 +24,18 @@ import tempfile
 
 import numpy as np
 import shapely
+from scipy import sparse
+from scipy.sparse import csgraph
 
 from ..errors import InputError
+from ..executor import run_tasks
+from ..io import header_crs_wkt, local_origin, read_cloud, read_header
+from ..progress import span
+from ..stream import default_strip_m, split_strips
+from .barriers import extract_barriers
 from .curbs import curb_wheelchair
 from .sidewalks import judge_sidewalk
+from .standards import STANDARD_IDS, load_standard
 
 __all__ = ["extract_large", "extract_strip", "stitch_layers", "DEFAULT_EXTRACT_OVERLAP_M"]
 
@@ -46,8 +54,8 @@ _ON_BORDER_M = 1e-6
 def extract_strip(strip_path, standard, origin, result_path, progress=None):
     """Extract the layers of one strip (in the local frame of *origin*) to *result_path*
     (a pickle). A strip without road or sidewalk gives no layers. Returns the path."""
-    from ..io import read_cloud
-    from . import extract_features, load_standard
+    # not at the top: the package's extract_cloud_file imports this module for extract_large
+    from . import extract_features
 
     cloud = read_cloud(strip_path, origin=origin)
     cls = np.asarray(cloud.las.classification)
@@ -131,9 +139,6 @@ def _clip_area(rec, s, axis, lo, hi):
 
 def _groups(pieces, joins):
     """Connected groups of piece indices, given joined pairs (scipy.sparse.csgraph)."""
-    from scipy import sparse
-    from scipy.sparse import csgraph
-
     n = len(pieces)
     if not joins:
         return [[i] for i in range(n)]
@@ -280,7 +285,7 @@ def _area_record(members, geom, layer, standard, axis):
     rec["unobserved_pct"] = round(float(np.dot(weight, [m["unobserved_pct"] for m in members])), 1)
     # the slopes: the median over the 2 m stretches every strip fitted inside its own
     # slab, as the one piece takes it over all of them (an average of the pieces' medians
-    # moved a 2.00 % cross slope to 2.01 %, over the limit)
+    # is another number, which can put a slope just at its limit over it)
     stretches = np.array([st for m in members for st in m.get("slope_stretches", [])
                           if _owns(st[:2], axis, *m["_slab"])], dtype=np.float64).reshape(-1, 4)
     if len(stretches):
@@ -293,8 +298,6 @@ def _area_record(members, geom, layer, standard, axis):
 def stitch_layers(strip_layers, axis, lo_u, tile_m, n_strips, standard):
     """Stitch the layers of every strip (dict strip index -> layers, local frame) into
     one set of layers, as :func:`extract_large` describes."""
-    from .barriers import extract_barriers
-
     borders = {s: lo_u + (s + 1) * tile_m for s in range(n_strips - 1)}
     curbs, areas = [], {"sidewalks": [], "roads": []}
     out = {"stairs": [], "steps": [], "ramps": []}
@@ -335,7 +338,8 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
     classified_path : str
     standard : str or Standard
     tile_m : float, optional
-        Strip width (m); default core.stream.default_strip_m (120 m where memory allows).
+        Strip width (m); default :func:`urban_ground.core.stream.default_strip_m` (120 m where
+        memory allows).
     overlap_m : float, optional
         Context each strip sees beyond its borders (m). Default
         :data:`DEFAULT_EXTRACT_OVERLAP_M`, or 45 % of a strip narrower than 22 m.
@@ -350,12 +354,7 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
     -------
     (layers in the CRS frame, the Standard, the CRS as WKT or None, number of strips)
     """
-    from ..executor import run_tasks
-    from ..io import read_header
-    from ..io.las import _header_crs_wkt, _local_origin
-    from ..stream import _split, _strip_edges, default_strip_m
-    from . import load_standard, to_crs_frame
-    from .standards import STANDARD_IDS
+    from . import to_crs_frame  # not at the top: see extract_strip
 
     std = load_standard(standard)
     header = read_header(classified_path)
@@ -369,24 +368,19 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
         overlap_m = min(DEFAULT_EXTRACT_OVERLAP_M, 0.45 * tile_m)
     if not 0 <= overlap_m < tile_m / 2:
         raise InputError(f"overlap_m must be between 0 and half the strip width ({tile_m / 2} m), got {overlap_m}")
-    crs_wkt = _header_crs_wkt(header, classified_path)
-    origin = _local_origin(header)
-    axis, lo_abs, n_strips = _strip_edges(header, tile_m)
+    crs_wkt = header_crs_wkt(header, classified_path)
+    origin = local_origin(header)
     work = tempfile.mkdtemp(prefix=".urban_ground_extract_", dir=work_dir)
-
-    def part(lo, hi):
-        return (lambda f: progress(lo + (hi - lo) * f)) if progress else None
-
     try:
-        strips, _, _, _, _, index = _split(classified_path, work, tile_m, overlap_m, chunk_points, part(0.0, 0.15))
-        results = [p[:-4] + ".layers" for p in strips]
+        split = split_strips(classified_path, work, tile_m, overlap_m, chunk_points, span(progress, 0.0, 0.15))
+        results = [p[:-4] + ".layers" for p in split.paths]
         # the tasks get the profile's id or file (a Standard does not pickle, and a Dask
         # worker reads the shipped profiles from its own installation)
         task_standard = std.id if std.id in STANDARD_IDS else std.path
-        run_tasks(extract_strip, [(p, task_standard, origin, r) for p, r in zip(strips, results)], scheduler=scheduler,
-                  progress=part(0.15, 0.95), task_progress=True)
+        run_tasks(extract_strip, [(p, task_standard, origin, r) for p, r in zip(split.paths, results)],
+                  scheduler=scheduler, progress=span(progress, 0.15, 0.95), task_progress=True)
         strip_layers = {}
-        for s, path in zip(index, results):
+        for s, path in zip(split.numbers, results):
             with open(path, "rb") as fh:
                 strip_layers[s] = pickle.load(fh)
     finally:
@@ -394,7 +388,8 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
     if not any(layers for layers in strip_layers.values()):
         raise InputError(f"Input '{classified_path}' has no road or sidewalk points (classes 11, 64): classify it "
                          f"first with 'python -m urban_ground classify' or urbanground:classify.")
-    layers = stitch_layers(strip_layers, axis, lo_abs - origin[axis], tile_m, n_strips, std)
+    edges = split.edges
+    layers = stitch_layers(strip_layers, edges.axis, edges.origin - origin[edges.axis], tile_m, edges.count, std)
     if progress:
         progress(1.0)
-    return to_crs_frame(layers, origin), std, crs_wkt, len(strips)
+    return to_crs_frame(layers, origin), std, crs_wkt, len(split.paths)

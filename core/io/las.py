@@ -5,7 +5,7 @@ and gives the coordinates as float64 *relative to a local origin*: UTM coordinat
 (~5e5 m, ~4.7e6 m) lose millimetres in float32 and make PCA ill-conditioned, so every
 computation works in the local frame and only I/O sees absolute coordinates.
 
-Writing produces LAS 1.4 in point formats 6-10 (METHOD.md section 2: class codes above
+Writing produces LAS 1.4 in point formats 6-10 (docs/method.md section 2: class codes above
 31 need the 8-bit classification of those formats), with exactly the input points, in
 input order, every input dimension carried over, plus ``classification`` and the extra
 dimension ``region``.
@@ -20,20 +20,23 @@ import numpy as np
 
 from ..errors import InputError, OutputError
 from .atomic import atomic_output, check_output_path
+from .memory import MEMORY_SHARE, available_memory_mb, memory_to_read_mb
 
 __all__ = ["PointCloud", "read_cloud", "read_header", "write_classified", "iter_chunks", "ClassifiedLayout",
-           "OUTPUT_POINT_FORMAT", "REGION_DIMENSION", "ORIGINAL_CLASS_DIMENSION"]
+           "OUTPUT_POINT_FORMAT", "REGION_DIMENSION", "ORIGINAL_CLASS_DIMENSION", "LAS_SUFFIXES", "DECODE_ERRORS",
+           "header_crs_wkt", "local_origin", "not_las_error"]
 
 log = logging.getLogger(__name__)
 
-#: input point format -> output point format (METHOD.md section 2)
+#: input point format -> output point format (docs/method.md section 2)
 OUTPUT_POINT_FORMAT = {0: 6, 1: 6, 2: 7, 3: 7, 4: 9, 5: 10, 6: 6, 7: 7, 8: 8, 9: 9, 10: 10}
 REGION_DIMENSION = "region"
 #: the input's own classification, kept when Urban Ground writes its classes over it
 ORIGINAL_CLASS_DIMENSION = "original_classification"
 #: LAS 1.4 stores scan angles in steps of 0.006 degrees; formats 0-5 in whole degrees
 _SCAN_ANGLE_STEP_DEG = 0.006
-_LAS_SUFFIXES = (".las", ".laz")
+#: the file names a point cloud may have (lower case)
+LAS_SUFFIXES = (".las", ".laz")
 
 
 @dataclasses.dataclass
@@ -98,7 +101,9 @@ def _check_input_file(path):
     return path
 
 
-def _not_las(path, exc):
+def not_las_error(path, exc):
+    """The :class:`InputError` for *path* that laspy could not open as LAS/LAZ (*exc*: what
+    laspy raised), with the first line of laspy's reason."""
     reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
     return InputError(f"Input '{path}' is not a readable LAS/LAZ file ({reason}); "
                       f"give a LAS 1.2-1.4 or LAZ point cloud.")
@@ -149,7 +154,7 @@ def read_header(path):
         with laspy.open(path) as reader:
             header = reader.header
     except DECODE_ERRORS as exc:
-        raise _not_las(path, exc) from exc
+        raise not_las_error(path, exc) from exc
     _check_header(path, header)
     return header
 
@@ -165,7 +170,9 @@ def _crs_from_wkt(wkt):
         return None
 
 
-def _header_crs_wkt(header, path):
+def header_crs_wkt(header, path):
+    """The CRS of a LAS header as WKT, or None when it records none or an unreadable one
+    (logged as a warning for *path*)."""
     try:
         crs = header.parse_crs()
     except Exception as exc:  # pyproj missing or a malformed GeoTIFF/WKT record
@@ -174,7 +181,7 @@ def _header_crs_wkt(header, path):
     return crs.to_wkt() if crs is not None else None
 
 
-def _local_origin(header):
+def local_origin(header):
     """Origin of the local frame: the header's minimum, rounded down to whole metres."""
     mins = np.asarray(header.mins, dtype=np.float64)
     if not np.all(np.isfinite(mins)):
@@ -300,11 +307,9 @@ def _check_header(path, header):
 
 def _check_fits_in_memory(path, header):
     """Refuse to read a cloud whose raw points alone would not fit in the memory left."""
-    from ..stream import available_memory_mb
-
-    need_mb = header.point_count * (header.point_format.size + 24) / 2 ** 20  # records + float64 xyz
+    need_mb = memory_to_read_mb(header.point_count, header.point_format.size)
     have_mb = available_memory_mb()
-    if have_mb is not None and need_mb > 0.8 * have_mb:
+    if have_mb is not None and need_mb > MEMORY_SHARE * have_mb:
         raise InputError(f"Input '{path}' holds {header.point_count} points ({need_mb:.0f} MB to read), more "
                          f"than the {have_mb:.0f} MB of memory available; classify it in strips "
                          f"(--tile-m / strip width) instead.")
@@ -348,13 +353,14 @@ def read_cloud(path, origin=None):
         raise InputError(f"Input '{path}' is truncated or its header is wrong: the header "
                          f"says {expected} points, the file holds {len(las.points)}; "
                          f"copy or export it again.")
-    origin = _local_origin(las.header) if origin is None else np.asarray(origin, dtype=np.float64).reshape(3)
+    origin = local_origin(las.header) if origin is None else np.asarray(origin, dtype=np.float64).reshape(3)
     xyz = _local_xyz(las.points, las.header, origin)
     if not np.all(np.isfinite(xyz)):  # finite scale and offset can still overflow (found by fuzzing)
         raise InputError(f"Input '{path}' has coordinates that are not finite numbers (scales "
-                         f"{np.asarray(las.header.scales).tolist()}, offsets {np.asarray(las.header.offsets).tolist()}); "
-                         f"fix the header (for example with las2las) or export it again.")
-    return PointCloud(las=las, origin=origin, xyz=xyz, crs_wkt=_header_crs_wkt(las.header, path),
+                         f"{np.asarray(las.header.scales).tolist()}, offsets "
+                         f"{np.asarray(las.header.offsets).tolist()}); fix the header (for example with las2las) "
+                         f"or export it again.")
+    return PointCloud(las=las, origin=origin, xyz=xyz, crs_wkt=header_crs_wkt(las.header, path),
                       path=path)
 
 
@@ -386,7 +392,7 @@ def iter_chunks(path, chunk_points=1_000_000):
                 yield start, points
                 start += len(points)
     except DECODE_ERRORS as exc:
-        raise _not_las(path, exc) from exc
+        raise not_las_error(path, exc) from exc
 
 
 def _extra_params(las):
@@ -503,7 +509,7 @@ def write_classified(path, cloud, classification, region, overwrite=True):
     cloud : PointCloud
         The cloud as read by :func:`read_cloud`.
     classification : array_like, shape (N,), integer 0-255
-        Class code of each point (METHOD.md section 2).
+        Class code of each point (docs/method.md section 2).
     region : array_like, shape (N,), int32
         Region id of each point (-1: in no region).
     overwrite : bool
@@ -520,7 +526,7 @@ def write_classified(path, cloud, classification, region, overwrite=True):
     and the GPS time type are kept. The file appears only once written whole.
     """
     path = os.fspath(path)
-    if not path.lower().endswith(_LAS_SUFFIXES):
+    if not path.lower().endswith(LAS_SUFFIXES):
         raise OutputError(f"Output '{path}' must end in .las or .laz.")
     check_output_path(path, inputs=[cloud.path], overwrite=overwrite)
     n = cloud.n_points
