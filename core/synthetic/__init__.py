@@ -11,7 +11,7 @@ Outputs (:func:`write_scene`):
   scan angle, head as point_source_id), classification 0, CRS recorded; no truth inside.
 - ``trajectory.csv``: ``time,x,y,z`` of the scanner.
 - ``truth.laz``: the same points in the same order, LAS 1.4 point format 6, with the true
-  class (METHOD.md section 2) in ``classification`` and an extra dimension ``object_id``.
+  class (docs/method.md section 2) in ``classification`` and an extra dimension ``object_id``.
 - ``objects.json``: every staircase, curb, sidewalk, ramp, road and obstacle with its
   measurements, in the file's CRS.
 """
@@ -19,11 +19,13 @@ import dataclasses
 import json
 import os
 
+import laspy
 import numpy as np
 
 from .. import classes as C
 from ..errors import InputError
 from ..io.atomic import atomic_output, check_output_path
+from ..io.trajectory import Trajectory, write_trajectory_csv
 from .scanner import ScannerConfig, scan
 from .scenes import SCENE_KINDS, build_layout
 
@@ -168,8 +170,8 @@ def generate_scene(kind="street", seed=1, length_m=100.0, scanner=None, origin=D
 
 
 def _las_header(version, point_format, scene, extra=()):
-    import laspy
-    import pyproj
+    """A LAS header for *scene*'s files: offsets at its origin, millimetre scales, its CRS."""
+    import pyproj  # Debian's, imported only where a CRS is written (as core.io.las does)
 
     header = laspy.LasHeader(point_format=point_format, version=version)
     header.offsets = np.floor(np.asarray(scene.origin))
@@ -187,8 +189,6 @@ def write_scene(scene, output_dir, overwrite=True):
 
     Every file is written atomically.
     """
-    import laspy
-
     output_dir = os.fspath(output_dir)
     try:
         os.makedirs(output_dir, exist_ok=True)
@@ -219,8 +219,6 @@ def write_scene(scene, output_dir, overwrite=True):
     truth.object_id = scene.object_id
     with atomic_output(paths["truth"]) as tmp:
         truth.write(tmp, do_compress=True)
-
-    from ..io.trajectory import Trajectory, write_trajectory_csv
 
     write_trajectory_csv(paths["trajectory"], Trajectory(xyz=scene.trajectory_xyz, time=scene.trajectory_time))
     with atomic_output(paths["objects"]) as tmp:

@@ -1,6 +1,6 @@
 """A labelled triangle mesh of a street scene, built from simple parts.
 
-Every triangle carries the class code (METHOD.md section 2) and the object id of the
+Every triangle carries the class code (docs/method.md section 2) and the object id of the
 surface it belongs to, so a simulated laser hit inherits its ground truth from the
 triangle it lands on.
 """

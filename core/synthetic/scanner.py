@@ -12,7 +12,7 @@ import numpy as np
 
 from ..geometry import resample_polyline
 
-__all__ = ["ScannerConfig", "ScanResult", "scan"]
+__all__ = ["ScannerConfig", "ScanHits", "scan"]
 
 
 @dataclasses.dataclass
@@ -48,7 +48,7 @@ class ScannerConfig:
 
 
 @dataclasses.dataclass
-class ScanResult:
+class ScanHits:
     """Hits of a scan, in the scene frame.
 
     Attributes
@@ -74,6 +74,62 @@ class ScanResult:
     trajectory_xyz: np.ndarray
 
 
+def _cast_profiles(cast, p, la, t0, theta, head, config, rng, chunks):
+    """Cast every pulse of a batch of profiles of one head and append the returns to *chunks*.
+
+    Parameters
+    ----------
+    cast : callable
+        Rays (R, 6) float32 (origin, direction) -> open3d's ``cast_rays`` answer.
+    p : ndarray (m, 3)
+        Scanner positions of the profiles.
+    la : ndarray (m, 2)
+        Lateral axis of each profile's scanning plane.
+    t0 : ndarray (m,)
+        GPS time of each profile's start.
+    theta : ndarray (n_theta,)
+        Pulse angles in the scanning plane from straight down (rad).
+    head : int
+        1 or 2.
+    config : ScannerConfig
+    rng : numpy.random.Generator
+        Source of the range noise (one draw per return, in ray order).
+    chunks : dict str -> list
+        The returns so far (``xyz``, ``tri``, ``time``, ``range``, ``cos``, ``angle``, ``head``).
+
+    Returns
+    -------
+    int: the number of profiles cast (m).
+    """
+    n_theta = len(theta)
+    m = len(p)
+    dirs = np.empty((m, n_theta, 3))
+    dirs[..., 0] = la[:, None, 0] * np.sin(theta)[None]
+    dirs[..., 1] = la[:, None, 1] * np.sin(theta)[None]
+    dirs[..., 2] = -np.cos(theta)[None]
+    origins = np.broadcast_to(p[:, None, :], dirs.shape)
+    rays = np.concatenate([origins, dirs], axis=2).reshape(-1, 6).astype(np.float32)
+    ans = cast(rays)
+    t_hit = ans["t_hit"].numpy()
+    ok = np.isfinite(t_hit) & (t_hit >= config.min_range_m) & (t_hit <= config.max_range_m)
+    idx = np.flatnonzero(ok)
+    rng_m = t_hit[idx].astype(np.float64)
+    noisy = rng_m + rng.normal(0.0, 1.0, len(idx)) * (config.range_noise_m + config.range_noise_per_m * rng_m)
+    d = dirs.reshape(-1, 3)[idx]
+    o = origins.reshape(-1, 3)[idx]
+    normals = ans["primitive_normals"].numpy()[idx]
+    chunks["xyz"].append(o + d * noisy[:, None])
+    chunks["tri"].append(ans["primitive_ids"].numpy()[idx].astype(np.int64))
+    profile = idx // n_theta
+    pulse = idx % n_theta
+    chunks["time"].append(t0[profile] + (pulse / n_theta) / config.line_rate_hz)
+    chunks["range"].append(rng_m.astype(np.float32))
+    chunks["cos"].append(np.abs(np.einsum("ij,ij->i", normals, d)).astype(np.float32))
+    chunks["angle"].append(np.degrees(theta[pulse]).astype(np.float32))
+    chunks["head"].append(np.full(len(idx), head, dtype=np.uint8))
+    return m
+
+
 def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
          batch_rays=2_000_000, progress=None):
     """Scan a mesh from a vehicle driving along *path_xyz*.
@@ -96,15 +152,18 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
 
     Returns
     -------
-    ScanResult
+    ScanHits
     """
-    import open3d as o3d
+    import open3d as o3d  # a large native library, loaded only when a scene is generated
 
     config = config or ScannerConfig()
     rng = np.random.default_rng() if rng is None else rng
     scene = o3d.t.geometry.RaycastingScene()
     scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
                         o3d.core.Tensor(triangles.astype(np.uint32)))
+
+    def cast(rays):
+        return scene.cast_rays(o3d.core.Tensor(rays))
 
     spacing = config.speed_mps / config.line_rate_hz
     stations, pos, tangent = resample_polyline(path_xyz, spacing)
@@ -125,38 +184,12 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
         lat = (right * np.cos(yaw)[None] + tangent * np.sin(yaw)[None])
         for start in range(0, len(pos), profiles_per_batch):
             sl = slice(start, start + profiles_per_batch)
-            p, la, t0 = pos[sl], lat[sl], times[sl]
-            m = len(p)
-            dirs = np.empty((m, n_theta, 3))
-            dirs[..., 0] = la[:, None, 0] * np.sin(theta)[None]
-            dirs[..., 1] = la[:, None, 1] * np.sin(theta)[None]
-            dirs[..., 2] = -np.cos(theta)[None]
-            origins = np.broadcast_to(p[:, None, :], dirs.shape)
-            rays = np.concatenate([origins, dirs], axis=2).reshape(-1, 6).astype(np.float32)
-            ans = scene.cast_rays(o3d.core.Tensor(rays))
-            t_hit = ans["t_hit"].numpy()
-            ok = np.isfinite(t_hit) & (t_hit >= config.min_range_m) & (t_hit <= config.max_range_m)
-            idx = np.flatnonzero(ok)
-            rng_m = t_hit[idx].astype(np.float64)
-            noisy = rng_m + rng.normal(0.0, 1.0, len(idx)) * (config.range_noise_m + config.range_noise_per_m * rng_m)
-            d = dirs.reshape(-1, 3)[idx]
-            o = origins.reshape(-1, 3)[idx]
-            normals = ans["primitive_normals"].numpy()[idx]
-            chunks["xyz"].append(o + d * noisy[:, None])
-            chunks["tri"].append(ans["primitive_ids"].numpy()[idx].astype(np.int64))
-            profile = idx // n_theta
-            pulse = idx % n_theta
-            chunks["time"].append(t0[profile] + (pulse / n_theta) / config.line_rate_hz)
-            chunks["range"].append(rng_m.astype(np.float32))
-            chunks["cos"].append(np.abs(np.einsum("ij,ij->i", normals, d)).astype(np.float32))
-            chunks["angle"].append(np.degrees(theta[pulse]).astype(np.float32))
-            chunks["head"].append(np.full(len(idx), head, dtype=np.uint8))
-            done += m
+            done += _cast_profiles(cast, pos[sl], lat[sl], times[sl], theta, head, config, rng, chunks)
             if progress is not None:
                 progress(done / total)
     cat = {k: np.concatenate(v) for k, v in chunks.items()}
     order = np.argsort(cat["time"], kind="stable")  # points in acquisition order, as in real files
-    return ScanResult(xyz=cat["xyz"][order], triangle=cat["tri"][order], gps_time=cat["time"][order],
-                      range_m=cat["range"][order], incidence_cos=cat["cos"][order],
-                      scan_angle_deg=cat["angle"][order], head=cat["head"][order],
-                      trajectory_time=times, trajectory_xyz=pos)
+    return ScanHits(xyz=cat["xyz"][order], triangle=cat["tri"][order], gps_time=cat["time"][order],
+                    range_m=cat["range"][order], incidence_cos=cat["cos"][order],
+                    scan_angle_deg=cat["angle"][order], head=cat["head"][order],
+                    trajectory_time=times, trajectory_xyz=pos)

@@ -5,7 +5,7 @@ y = 0; side +1 is y > 0 (left of the vehicle), side -1 is y < 0. ``d`` is the di
 from a curb line into the sidewalk. Heights follow the road's longitudinal grade and
 camber, the sidewalks' cross slope and the curb heights of each side.
 
-Every surface is built with its class (METHOD.md section 2):
+Every surface is built with its class (docs/method.md section 2):
 curb = vertical face and bevel of the curb stone (its flat top is sidewalk); tread = the
 horizontal surfaces between risers, intermediate landings and porch landings; the level a
 stair or ramp leads to is sidewalk when it continues as public ground; stair side walls,
@@ -250,7 +250,7 @@ class _Street:
     def add_entrance_stair(self, s, x0, width, n, protrude_steps):
         """Straight stair up from the sidewalk into a facade recess (porch landing inside).
 
-        With ``protrude_steps = 0`` the bottom riser lies in the facade plane (METHOD.md:
+        With ``protrude_steps = 0`` the bottom riser lies in the facade plane (docs/method.md:
         a riser coplanar with a wall).
         """
         sd = self.side[s]
@@ -271,9 +271,10 @@ class _Street:
                 self.add_railing(f, (0.0, protrude_steps * tread), (v0, v0 + 0.05), z_base, z_top, sid)
             self._narrows(s, d_start)
         self.reserve(s, x0 - 0.2, x0 + width + 0.2)
+        footprint = self._fp(f, 0.0, (n - 1) * tread + porch, 0.0, width)
         self.objects["stairs"].append(self._stair_record(sid, "straight", s, risers, treads, width, f,
                                                          coplanar=protrude_steps == 0, base_z=z_base,
-                                                         footprint=self._fp(f, 0.0, (n - 1) * tread + porch, 0.0, width)))
+                                                         footprint=footprint))
         return x0, x0 + width, max(depth_in, 0.1)
 
     def add_l_stair(self, s, x0, width, n1, n2):
@@ -359,7 +360,8 @@ class _Street:
         # terrace top is the landing (sidewalk)
         risers, treads, _, _ = self.add_flight(fs, 0.0, z_base, n, riser, tread, vs, 0.0, stid, z_top=z_top)
         self.objects["stairs"].append(self._stair_record(stid, "straight", s, risers, treads, depth, fs,
-                                                         coplanar=False, footprint=self._fp(fs, 0.0, run, *vs), base_z=z_base))
+                                                         coplanar=False, footprint=self._fp(fs, 0.0, run, *vs),
+                                                         base_z=z_base))
         self.objects["sidewalks"].append({"id": tid, "side": s, "what": "terrace", "width_m": depth,
                                           "min_width_m": depth, "elevation_m": rise,
                                           "footprint": self._fp(f, 0.0, length, *vr)})
@@ -398,13 +400,14 @@ class _Street:
         return self.new_id(), float(self.z_sidewalk(s, x, d)), self.xy(s, x, d)
 
     def add_tree(self, s, x, d):
-        import open3d as o3d
+        import open3d as o3d  # a large native library: loaded when a scene is built, not on import
 
         oid, z, xy = self._anchor(s, x, d)
         f = Frame(xy, (1, 0))
         self.mesh.add_box(f, (-0.6, 0.6), (-0.6, 0.6), (z - 0.02, z + 0.01), {"top": C.OTHER}, oid)
         h = float(self.rng.uniform(2.5, 3.5))
-        trunk = o3d.geometry.TriangleMesh.create_cylinder(radius=float(self.rng.uniform(0.1, 0.2)), height=h, resolution=12)
+        trunk = o3d.geometry.TriangleMesh.create_cylinder(radius=float(self.rng.uniform(0.1, 0.2)), height=h,
+                                                          resolution=12)
         self.mesh.add_open3d(trunk, C.OTHER, oid, (xy[0], xy[1], z + h / 2))
         r = float(self.rng.uniform(1.5, 2.5))
         crown = o3d.geometry.TriangleMesh.create_sphere(radius=r, resolution=10)
@@ -415,7 +418,7 @@ class _Street:
         self.objects["obstacles"].append({"id": oid, "what": "tree", "side": s, "xy": xy.tolist()})
 
     def add_bush(self, center_xyz, radius):
-        import open3d as o3d
+        import open3d as o3d  # a large native library: loaded when a scene is built, not on import
 
         oid = self.new_id()
         bush = o3d.geometry.TriangleMesh.create_sphere(radius=radius, resolution=8)
@@ -430,7 +433,7 @@ class _Street:
         """A parked car centred at (x, y). *parked* False draws the same random numbers and
         takes the same id but adds nothing: a car that would stand across a driveway is
         left out and the rest of the scene stays as it was."""
-        import open3d as o3d
+        import open3d as o3d  # a large native library: loaded when a scene is built, not on import
 
         oid = self.new_id()
         length, width = float(self.rng.uniform(4.0, 4.8)), float(self.rng.uniform(1.7, 1.9))
@@ -439,7 +442,8 @@ class _Street:
         z = float(self.z_road(x, y))
         f = Frame((x, y), (1, 0))
         self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), _OTHER_BOX, oid)
-        self.mesh.add_box(f, (-length / 4, length / 4), (-width / 2 + 0.1, width / 2 - 0.1), (z + 1.0, z + 1.5), _OTHER_BOX, oid)
+        self.mesh.add_box(f, (-length / 4, length / 4), (-width / 2 + 0.1, width / 2 - 0.1), (z + 1.0, z + 1.5),
+                          _OTHER_BOX, oid)
         for du in (-length / 2 + 0.7, length / 2 - 0.7):
             for dv in (-width / 2 + 0.1, width / 2 - 0.1):
                 wheel = o3d.geometry.TriangleMesh.create_cylinder(radius=0.32, height=0.2, resolution=12)
@@ -448,7 +452,7 @@ class _Street:
         self.objects["obstacles"].append({"id": oid, "what": "car", "xy": [x, y]})
 
     def add_pole(self, s, x, d):
-        import open3d as o3d
+        import open3d as o3d  # a large native library: loaded when a scene is built, not on import
 
         oid, z, xy = self._anchor(s, x, d)
         pole = o3d.geometry.TriangleMesh.create_cylinder(radius=0.06, height=4.0, resolution=10)
@@ -470,7 +474,7 @@ class _Street:
         self.objects["obstacles"].append({"id": oid, "what": "bench", "side": s})
 
     def add_pedestrian(self, s, x, d):
-        import open3d as o3d
+        import open3d as o3d  # a large native library: loaded when a scene is built, not on import
 
         oid, z, xy = self._anchor(s, x, d)
         body = o3d.geometry.TriangleMesh.create_cylinder(radius=0.2, height=1.45, resolution=10)
@@ -485,7 +489,9 @@ class _Street:
         W = sd["width"]
         depth = 4.0
         gid = self.new_id()
-        z0 = lambda X: self.z_sidewalk(s, X, W) + 0.15  # a 15 cm edging above the sidewalk
+
+        def z0(X):
+            return self.z_sidewalk(s, X, W) + 0.15  # a 15 cm edging above the sidewalk
 
         def z_garden(X, Y):
             d = s * Y - self.Wr / 2 - W
@@ -513,8 +519,10 @@ class _Street:
         W = sd["width"]
         pid, tid, stid, wid = self.new_id(), self.new_id(), self.new_id(), self.new_id()
         plaza_d = (W, W + depth_front)
-        # the plaza continues the sidewalk's surface, level beyond its outer edge
-        z_plaza = lambda X, Y: self.z_sidewalk(s, X, np.minimum(s * Y - self.Wr / 2, W))
+
+        def z_plaza(X, Y):  # the plaza continues the sidewalk's surface, level beyond its outer edge
+            return self.z_sidewalk(s, X, np.minimum(s * Y - self.Wr / 2, W))
+
         self.mesh.add_heightfield(lambda u, v: self.xy(s, u, v), z_plaza, (0.0, self.L), plaza_d, 0.25,
                                   C.SIDEWALK, pid)
         riser = rise / n_steps
@@ -609,33 +617,9 @@ def _place(st, s, length, lo=0.1, hi=0.9, tries=50):
     return None
 
 
-def build_layout(kind="street", rng=None, length_m=100.0):
-    """Lay out a scene of *kind* (one of :data:`SCENE_KINDS`).
-
-    Parameters
-    ----------
-    kind : str
-    rng : numpy.random.Generator
-    length_m : float
-        Length of the street, >= 20 m.
-
-    Returns
-    -------
-    Layout
-    """
-    if kind not in SCENE_KINDS:
-        raise ValueError(f"unknown scene kind {kind!r}; choose one of {', '.join(SCENE_KINDS)}")
-    if length_m < 20:
-        raise ValueError(f"length_m must be >= 20, got {length_m}")
-    rng = np.random.default_rng() if rng is None else rng
-    st = _Street(rng, length_m, kind)
-    if kind == "slope":
-        st.grade = float(rng.uniform(0.04, 0.07))
-    xc, cw = _setup_sides(st, rng, kind)
-    st.add_road()
-    for s in (1, -1):
-        st.add_curb_and_sidewalk(s)
-
+def _add_kind_features(st, rng, kind):
+    """The stairs, terraces, gardens and plazas of a scene *kind*, in the order their random
+    draws are made. Returns each side's facade recesses (x0, x1, depth)."""
     recesses = {1: [], -1: []}
     if kind == "slope":  # the garden first: it is what this kind is for
         garden_len = min(25.0, 0.4 * st.L)
@@ -670,12 +654,11 @@ def build_layout(kind="street", rng=None, length_m=100.0):
         x0 = float(rng.uniform(0.45, 0.55) * st.L)
         st.add_plaza(1, x0, x0 + width, float(rng.uniform(8.0, 14.0)), float(rng.uniform(0.9, 1.6)),
                      int(rng.integers(6, 11)))
-    for s in (1, -1):
-        if kind == "plaza" and s == 1:
-            continue
-        st.add_facade(s, recesses[s])
+    return recesses
 
-    # furniture, vegetation, cars, people
+
+def _add_furniture(st, rng):
+    """Trees, poles, a bench and pedestrians on both sidewalks."""
     for s in (1, -1):
         W = st.side[s]["width"]
         for x in np.arange(float(rng.uniform(3, 8)), st.L - 3, float(rng.uniform(9, 13))):
@@ -693,6 +676,11 @@ def build_layout(kind="street", rng=None, length_m=100.0):
             xp = _place(st, s, 0.5)
             if xp is not None:
                 st.add_pedestrian(s, xp, float(rng.uniform(0.8, W - 0.6)))
+
+
+def _add_cars(st, rng, kind, xc, cw):
+    """Cars along the road (both sides for ``lowcurb``), parked or driving past the zebra
+    crossing at *xc* (width *cw*) and the driveways."""
     car_sides = (1, -1) if kind == "lowcurb" else (1,)
     st.parking_right = -1 in car_sides
     for s in car_sides:
@@ -706,4 +694,43 @@ def build_layout(kind="street", rng=None, length_m=100.0):
                            parked=not any(lw["purpose"] == "flush" and x - 0.1 < lw["x1"] + 0.5
                                           and x + 4.7 > lw["x0"] - 0.5 for lw in st.side[s]["lowered"]))
             x += float(rng.uniform(5.5, 9.0))
+
+
+def build_layout(kind="street", rng=None, length_m=100.0):
+    """Lay out a scene of *kind* (one of :data:`SCENE_KINDS`).
+
+    In order (each step draws from *rng*, so the order is part of the scene): the sides,
+    road, curbs and sidewalks; the kind's stairs, terraces, garden or plaza; the facades;
+    street furniture and people; the cars.
+
+    Parameters
+    ----------
+    kind : str
+    rng : numpy.random.Generator
+    length_m : float
+        Length of the street, >= 20 m.
+
+    Returns
+    -------
+    Layout
+    """
+    if kind not in SCENE_KINDS:
+        raise ValueError(f"unknown scene kind {kind!r}; choose one of {', '.join(SCENE_KINDS)}")
+    if length_m < 20:
+        raise ValueError(f"length_m must be >= 20, got {length_m}")
+    rng = np.random.default_rng() if rng is None else rng
+    st = _Street(rng, length_m, kind)
+    if kind == "slope":
+        st.grade = float(rng.uniform(0.04, 0.07))
+    xc, cw = _setup_sides(st, rng, kind)
+    st.add_road()
+    for s in (1, -1):
+        st.add_curb_and_sidewalk(s)
+    recesses = _add_kind_features(st, rng, kind)
+    for s in (1, -1):
+        if kind == "plaza" and s == 1:
+            continue
+        st.add_facade(s, recesses[s])
+    _add_furniture(st, rng)
+    _add_cars(st, rng, kind, xc, cw)
     return Layout(mesh=st.mesh, objects=st.objects, path_xyz=st.path(), length_m=st.L, kind=kind)
