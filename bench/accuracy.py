@@ -16,12 +16,10 @@ import sys
 import tempfile
 import time
 
-import numpy as np
-
 from urban_ground.core import classes as C
 from urban_ground.core.classify import ClassifierParams, classify_points
 from urban_ground.core.io import read_cloud, read_trajectory_csv
-from urban_ground.core.metrics import EVALUATED, PAPER_TABLE9, evaluate, format_table
+from urban_ground.core.metrics import PAPER_TABLE9, evaluate, format_table
 from urban_ground.core.synthetic import generate_scene, write_scene
 
 #: (kind, seed, length_m): every scene kind, several seeds, one scene of >= 1.5 M points
@@ -32,7 +30,6 @@ QUICK = [("street", 1, 60.0), ("plaza", 1, 60.0), ("lowcurb", 1, 50.0), ("slope"
 
 def _pooled(rows):
     conf = sum(r.confusion for r in rows)
-    k = len(rows[0].labels)
     from urban_ground.core.metrics import ClassScores, Evaluation
 
     scores = []

@@ -197,7 +197,8 @@ def format_summary(s):
         v = s[key]
         ok = v is not None and (v >= target if op == ">=" else v <= target)
         vs = "n/a" if v is None else (f"{v:.1f}" if key.endswith("pct") or key.endswith("pp") else f"{v:.4f}")
-        lines.append(f"{key:32s} {vs:>10s} {op + ' ' + str(target):>10s}  {counts[key] or ''} {'ok' if ok else 'MISSED'}")
+        lines.append(f"{key:32s} {vs:>10s} {op + ' ' + str(target):>10s}  {counts[key] or ''} "
+                     f"{'ok' if ok else 'MISSED'}")
     lines.append(f"(stairs {s['stairs']}, curb stretches {s['curb_stretches']} (lowered {s['lowered_stretches']}), "
                  f"sidewalks {s['sidewalks']}, ramps {s['ramps']} of which found {s['ramps_found']}; "
                  f"curb MAE raised {s['curb_height_mae_raised_m']}, lowered {s['curb_height_mae_lowered_m']}; "

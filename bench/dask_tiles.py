@@ -54,10 +54,9 @@ def main():
     import laspy
 
     from urban_ground.core.audit import run_audit
+    from urban_ground.core.io.vector import read_gpkg
     from urban_ground.core.synthetic import generate_scene, write_scene
     from urban_ground.core.tiles import cut_tiles
-
-    from urban_ground.core.io.vector import read_gpkg
 
     work = args.workdir or tempfile.mkdtemp(prefix="ug_dask_")
     times_path = os.path.join(work, "times.json")

@@ -23,9 +23,8 @@ import warnings
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tests"))
 
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-
 import fuzz_targets as F  # noqa: E402
+from hypothesis import HealthCheck, given, settings  # noqa: E402
 
 _LAST = os.environ.get("URBAN_GROUND_FUZZ_LAST")
 

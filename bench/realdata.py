@@ -152,7 +152,8 @@ def main():
                 tp = np.sum(pred_road & ref_road)
                 p = 100 * tp / max(pred_road.sum(), 1)
                 r = 100 * tp / max(ref_road.sum(), 1)
-                print(f"  road vs map labels: precision {p:.1f} %, recall {r:.1f} %, F1 {2 * p * r / max(p + r, 1e-9):.1f} "
+                print(f"  road vs map labels: precision {p:.1f} %, recall {r:.1f} %, "
+                      f"F1 {2 * p * r / max(p + r, 1e-9):.1f} "
                       f"(labels: {ref_road.mean() * 100:.1f} % road)")
 
 

@@ -13,6 +13,7 @@ cancels the tasks still queued or running.
 import os
 
 from .errors import DependencyError, InputError
+from .parallel import n_threads
 
 __all__ = ["run_tasks", "LOCAL"]
 
@@ -62,8 +63,6 @@ def run_tasks(func, arg_lists, scheduler=None, progress=None, n_workers=None, ta
     except ImportError as exc:
         raise DependencyError("Running on a Dask cluster needs the Python package 'distributed' "
                               "(pip install 'dask[distributed]'); run without --scheduler instead.") from exc
-    from .parallel import n_threads
-
     cluster = None
     if scheduler == LOCAL:
         workers = n_workers or n_threads()

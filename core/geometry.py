@@ -1,7 +1,11 @@
 """Small geometric helpers shared by the generator, the classifier and the feature layers."""
 import numpy as np
+from scipy import ndimage
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
-__all__ = ["resample_polyline", "group_sorted", "group_median", "row_median", "reach_offsets", "grid_levels", "near_points"]
+__all__ = ["resample_polyline", "group_sorted", "group_median", "row_median", "reach_offsets", "grid_levels",
+           "floor_points", "spatial_order", "near_points"]
 
 
 def resample_polyline(path, step_m):
@@ -117,9 +121,6 @@ def grid_levels(zgrid, tolerance_m, mask=None, reach=1):
 
     O(C reach^2) in the cells (scipy.sparse.csgraph connected components).
     """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     mask = np.isfinite(zgrid) if mask is None else mask
     flat = np.arange(zgrid.size).reshape(zgrid.shape)
     h, w = zgrid.shape
@@ -236,8 +237,6 @@ def near_points(xy, source, distance_m, cell_m=0.25):
     -------
     ndarray (N,) bool
     """
-    from scipy import ndimage
-
     if distance_m < 0 or cell_m <= 0:
         raise ValueError("distance_m must be >= 0 and cell_m positive")
     out = np.zeros(len(xy), bool)

@@ -17,7 +17,7 @@ import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
-__all__ = ["n_threads", "map_chunks", "small_pages", "reused_heap", "pipeline_memory"]
+__all__ = ["n_threads", "map_chunks", "madvise_switch", "small_pages", "reused_heap", "pipeline_memory"]
 
 
 def n_threads():
@@ -72,8 +72,11 @@ class _HeldSetting:
                     self._restore(self._token)
 
 
-def _madvise_switch():
-    """numpy's (private, but stable since 1.20) switch of its huge page request, or None."""
+def madvise_switch():
+    """numpy's (private, but stable since 1.20) switch of its huge page request, or None.
+
+    Called with a bool, it turns the request on or off and returns the previous state.
+    """
     for module in ("numpy.core.multiarray", "numpy._core.multiarray"):
         try:
             mod = __import__(module, fromlist=["_set_madvise_hugepage"])
@@ -85,7 +88,7 @@ def _madvise_switch():
     return None
 
 
-_madvise = _madvise_switch()
+_madvise = madvise_switch()
 _pages = None if _madvise is None else _HeldSetting(lambda: _madvise(False), _madvise)
 
 
@@ -97,9 +100,9 @@ def small_pages():
     4 MB or more. The pipeline makes thousands of such temporaries (chunks of 100 000
     points x 50 neighbours), and where the kernel's THP ``defrag`` setting is ``madvise``
     (Debian's default) each one's first touch may compact memory and zero 2 MB pages.
-    Measured by ``bench/pages.py`` on a 1.56 M-point street (2-core VM): 66.0 s with the
-    request, 45.3 s without, system time 28.1 -> 9.5 s. The switch is process-wide, so it
-    is only off while some pipeline call is running (nesting and threads counted), and a
+    On a street scan that request made the run about a third slower, nearly all of it in
+    system time (``bench/pages.py`` measures it). The switch is process-wide, so it is
+    only off while some pipeline call is running (nesting and threads counted), and a
     user's own ``NUMPY_MADVISE_HUGEPAGE`` is left alone. Also a decorator
     (``@small_pages()``, contextlib's).
     """
@@ -150,18 +153,15 @@ def reused_heap():
     glibc serves every allocation above its mmap threshold (at most 32 MB) with a fresh
     mapping and unmaps it when freed, so the next array of that size is zeroed and
     faulted in again, 4 kB at a time. From about 4 M points the pipeline's (N,) float64
-    temporaries pass 32 MB: on a 5.1 M-point street the run took 6.4 M page faults and
-    48.5 s of system time (135.6 s in all). Here large arrays come from the heap instead
-    and freed memory stays in it (``mallopt(M_MMAP_MAX, 0)``, a 1 GB trim threshold):
-    1.6 M faults and 30.9 s of system time on that street (a loaded host minute, so its
-    143 s in all say little); on a 1.5 M street, interleaved, system time 5.1-5.5 ->
-    3.1 s for 50 MB more peak RSS, and bench/perf.py's 5 M row went 161.9 -> 139.1 s
-    (per-point cost 1.58 -> 1.25 times that at 1.6 M). When the last pipeline call ends,
-    glibc's default limits are set again and the free memory is returned
-    (``malloc_trim``); glibc then keeps those limits fixed instead of adapting them. Left
-    alone where the user set ``MALLOC_MMAP_MAX_``, ``MALLOC_TRIM_THRESHOLD_``,
-    ``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TOP_PAD_`` or a ``glibc.malloc`` tunable, and on
-    other C libraries.
+    temporaries pass 32 MB, and faulting each new one in takes a large share of the run's
+    system time. Here large arrays come from the heap instead and freed memory stays in it
+    (``mallopt(M_MMAP_MAX, 0)``, a 1 GB trim threshold): far fewer page faults and less
+    system time, for a little more peak memory (``bench/perf.py`` measures the runs).
+    When the last pipeline call ends, glibc's default limits are set again and the free
+    memory is returned (``malloc_trim``); glibc then keeps those limits fixed instead of
+    adapting them. Left alone where the user set ``MALLOC_MMAP_MAX_``,
+    ``MALLOC_TRIM_THRESHOLD_``, ``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TOP_PAD_`` or a
+    ``glibc.malloc`` tunable, and on other C libraries.
     """
     if (_heap is None or any(v in os.environ for v in _MALLOC_ENV)
             or "glibc.malloc" in os.environ.get("GLIBC_TUNABLES", "")):

@@ -28,6 +28,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import traceback
 
 from .errors import Cancelled, DependencyError, UrbanGroundError, WorkerCrashed
 
@@ -266,8 +267,6 @@ def _worker_main():
         _send(proto, "error", type(exc), str(exc))
         return 0
     except BaseException as exc:  # a bug: its traceback goes to the log, its name to the user
-        import traceback
-
         traceback.print_exc()
         _send(proto, "bug", f"{type(exc).__name__}: {exc}")
         return 1

@@ -194,7 +194,8 @@ def _shifted(folder, base, shift):
     with open(tpath, "w") as fh:
         fh.write("time,x,y,z\n")
         for row in traj:
-            fh.write(f"{row['time']:.3f},{row['x'] + shift[0]:.3f},{row['y'] + shift[1]:.3f},{row['z'] + shift[2]:.3f}\n")
+            fh.write(f"{row['time']:.3f},{row['x'] + shift[0]:.3f},{row['y'] + shift[1]:.3f},"
+                     f"{row['z'] + shift[2]:.3f}\n")
     return path, tpath
 
 

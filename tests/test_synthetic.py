@@ -5,8 +5,8 @@ import laspy
 import numpy as np
 import pytest
 
-from urban_ground.core import classes as C
 from urban_ground.core import InputError
+from urban_ground.core import classes as C
 from urban_ground.core.synthetic import ScannerConfig, generate_scene
 
 

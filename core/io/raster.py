@@ -26,7 +26,7 @@ def class_grid(xy, classification, cell_m=0.2):
     Parameters
     ----------
     xy : ndarray (N, 2), metres
-    classification : ndarray (N,), METHOD.md section 2 codes
+    classification : ndarray (N,), docs/method.md section 2 codes
     cell_m : float, > 0
 
     Returns

@@ -3,7 +3,9 @@ writer also runs inside QGIS; pyogrio's bundled GDAL would be a second copy ther
 import json
 import os
 
-from ..errors import DependencyError, OutputError
+import shapely
+
+from ..errors import DependencyError, InputError, OutputError
 from .atomic import atomic_output
 
 __all__ = ["write_gpkg", "write_geojson", "stored_geometry", "read_gpkg"]
@@ -15,8 +17,6 @@ _GEOM = {"LineString": "wkbLineString", "Polygon": "wkbMultiPolygon", "Point": "
 def stored_geometry(geom, gtype):
     """*geom* as a layer of schema geometry type *gtype* stores it: polygon layers hold
     MultiPolygons (a staircase or sidewalk may come in parts)."""
-    import shapely
-
     if gtype == "Polygon" and geom.geom_type == "Polygon":
         return shapely.MultiPolygon([geom])
     return geom
@@ -44,8 +44,6 @@ def write_gpkg(path, layers, schema, crs_wkt=None, overwrite=True):
         created, empty ones too. Polygons are stored as MultiPolygon.
     crs_wkt : str, optional
     """
-    import shapely
-
     ogr, osr = _ogr()
     if os.path.exists(path) and not overwrite:
         raise OutputError(f"Output '{path}' exists; delete it or allow overwriting.")
@@ -108,10 +106,6 @@ def read_gpkg(path, layer_names=None):
     -------
     dict layer -> list of records, and the layers' CRS as WKT (or None)
     """
-    import shapely
-
-    from ..errors import InputError
-
     ogr, _ = _ogr()
     if not os.path.isfile(path):
         raise InputError(f"GeoPackage '{path}' does not exist; give the output of extract or audit.")
