@@ -152,11 +152,11 @@ class ClassifyAlgorithm(UrbanGroundAlgorithm):
                         on_guard=lambda reason: feedback.pushWarning(self.tr(
                             "{0}: classifying it in {1:g} m strips (see the strip width).").format(
                                 reason, default_strip_m(path))))
-        for msg in res["messages"]:
+        for msg in res.messages:
             feedback.pushInfo(msg)
-        for stage, sec in res["stage_seconds"].items():
+        for stage, sec in res.seconds.items():
             feedback.pushDebugInfo(f"{stage}: {sec:.1f} s")
-        how = self.tr(" ({0} strips)").format(res["strips"]) if res["strips"] else ""
-        feedback.pushInfo(self.tr("Wrote {0} classified points{1} to {2}").format(res["points"], how,
+        how = self.tr(" ({0} strips)").format(res.strips) if res.strips else ""
+        feedback.pushInfo(self.tr("Wrote {0} classified points{1} to {2}").format(res.points, how,
                                                                                   os.path.abspath(out)))
-        return {self.OUTPUT: out, self.POINT_COUNT: res["points"]}
+        return {self.OUTPUT: out, self.POINT_COUNT: res.points}
