@@ -17,7 +17,7 @@ import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
-__all__ = ["n_threads", "map_chunks", "madvise_switch", "small_pages", "reused_heap", "pipeline_memory"]
+__all__ = ["n_threads", "map_chunks", "madvise_switch", "small_pages", "reused_heap", "pipeline_memory", "HAS_GLIBC"]
 
 
 def n_threads():
@@ -143,6 +143,8 @@ def _heap_off(_token):
 
 
 _libc = _glibc()
+#: whether the process runs on glibc (reused_heap only changes glibc's malloc)
+HAS_GLIBC = _libc is not None
 _heap = None if _libc is None else _HeldSetting(_heap_on, _heap_off)
 
 

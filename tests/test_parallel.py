@@ -14,7 +14,7 @@ from urban_ground.core import parallel
 def test_small_pages_turns_numpys_huge_page_request_off_only_while_running(monkeypatch):
     """core.parallel.small_pages: numpy's switch is off inside (nested blocks and threads
     counted), back to what it was after, and left alone when the user set the variable."""
-    switch = parallel._madvise_switch()
+    switch = parallel.madvise_switch()
     if switch is None:
         pytest.skip("this numpy has no huge page switch")
     monkeypatch.delenv("NUMPY_MADVISE_HUGEPAGE", raising=False)
@@ -77,7 +77,7 @@ def rss_mb():
 
 
 size = 6_000_000  # float64: 48 MB, above glibc's largest mmap threshold (32 MB)
-out = {"glibc": parallel._libc is not None, "before": in_heap(np.empty(size).ctypes.data), "rss_before": rss_mb()}
+out = {"glibc": parallel.HAS_GLIBC, "before": in_heap(np.empty(size).ctypes.data), "rss_before": rss_mb()}
 with parallel.reused_heap():
     with parallel.reused_heap():
         out["nested"] = in_heap(np.empty(size).ctypes.data)

@@ -8,7 +8,7 @@ import logging
 import os
 
 from ..errors import InputError, OutputError
-from ..io import Trajectory, check_output_path, read_cloud, read_trajectory_csv, write_classified
+from ..io import LAS_SUFFIXES, Trajectory, check_output_path, read_cloud, read_trajectory_csv, write_classified
 from .pipeline import classify_points
 
 __all__ = ["classify_cloud", "classify_file"]
@@ -58,7 +58,7 @@ def classify_file(input_path, output_path, trajectory=None, params=None, progres
 
     *trajectory*: a CSV path, a :class:`~urban_ground.core.io.Trajectory` or None.
     """
-    if not os.fspath(output_path).lower().endswith((".las", ".laz")):  # found now, not after the work
+    if not os.fspath(output_path).lower().endswith(LAS_SUFFIXES):  # found now, not after the work
         raise OutputError(f"Output '{output_path}' must end in .las or .laz.")
     check_output_path(output_path, inputs=[input_path], overwrite=overwrite)
     cloud = read_cloud(input_path)
