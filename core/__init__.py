@@ -4,6 +4,6 @@ Imports only numpy, scipy, open3d, laspy, networkx, shapely and geopandas (never
 Qt), so it runs from plain Python and from ``python -m urban_ground``. Submodules are
 imported on demand; importing this package is cheap.
 """
-from .errors import UrbanGroundError, InputError, OutputError, DependencyError, Cancelled
+from .errors import Cancelled, DependencyError, InputError, OutputError, UrbanGroundError
 
 __all__ = ["UrbanGroundError", "InputError", "OutputError", "DependencyError", "Cancelled"]

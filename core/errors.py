@@ -25,10 +25,10 @@ class DependencyError(UrbanGroundError, ImportError):
     """A required Python package is missing."""
 
 
-class Cancelled(UrbanGroundError):
+class Cancelled(UrbanGroundError):  # noqa: N818 (a user's choice, not an error)
     """The user cancelled; raised from a progress callback and not reported as a failure."""
 
 
-class WorkerCrashed(UrbanGroundError):
+class WorkerCrashed(UrbanGroundError):  # noqa: N818 (named for what happened, like laspy's)
     """The separate process doing the heavy work died (a native crash, a kill, the OOM
     killer) or hit a bug; the caller's session is unaffected and no output was kept."""

@@ -109,11 +109,11 @@ class _Street:
         """Sidewalk height at station *x*, distance *d* from the curb line."""
         x = np.asarray(x, dtype=np.float64)
         d = np.asarray(d, dtype=np.float64)
-        H = self.side[s]["H"]
+        sidewalk_h = self.side[s]["H"]
         h = self.curb_height(s, x)
         dip = self.dip_length(s, x)
         frac = np.where(dip > 0, np.clip(d / np.where(dip > 0, dip, 1.0), 0.0, 1.0), 1.0)
-        return self.z_edge(x) + h + (H - h) * frac + self.cross * d
+        return self.z_edge(x) + h + (sidewalk_h - h) * frac + self.cross * d
 
     def xy(self, s, x, d):
         """Scene xy of station *x* at distance *d* behind side *s*'s curb line."""
@@ -153,9 +153,9 @@ class _Street:
         self.mesh.add_wall(foot, face_top, C.CURB, cid)
         self.mesh.add_wall(face_top, bevel_top, C.CURB, cid)
         # the sidewalk starts where the bevel ends (about 2 cm behind the curb line)
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         self.mesh.add_heightfield(lambda u, v: self.xy(s, u, v), lambda X, Y: self._z_sw_xy(s, X, Y),
-                                  (0.0, self.L), (0.02, W), _STEP, C.SIDEWALK, sid)
+                                  (0.0, self.L), (0.02, sidewalk_w), _STEP, C.SIDEWALK, sid)
         line = np.column_stack([self.xy(s, x[::10], 0.0), self.z_edge(x[::10])])
         self.objects["curbs"].append({
             "id": cid, "side": s, "height_m": sd["H"], "line": line.tolist(),
@@ -164,8 +164,9 @@ class _Street:
         })
         sd["curb_id"], sd["sidewalk_id"] = cid, sid
         self.objects["sidewalks"].append({
-            "id": sid, "side": s, "width_m": W, "min_width_m": W, "cross_slope_pct": 100 * self.cross,
-            "footprint": self.xy(s, np.array([0, self.L, self.L, 0]), np.array([0, 0, W, W])).tolist(),
+            "id": sid, "side": s, "width_m": sidewalk_w, "min_width_m": sidewalk_w, "cross_slope_pct": 100 * self.cross,
+            "footprint": self.xy(s, np.array([0, self.L, self.L, 0]),
+                                 np.array([0, 0, sidewalk_w, sidewalk_w])).tolist(),
         })
         for lw in sd["lowered"]:
             if lw["dip"] > 0:
@@ -183,15 +184,15 @@ class _Street:
     def narrow_sidewalk(self, s, x0, x1, depth):
         """A building block standing out of the facade: the sidewalk's narrowest point."""
         sd = self.side[s]
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         oid = self.new_id()
-        z0 = float(self.z_sidewalk(s, x0, W - depth)) - 0.3
-        f = self.frame(s, x0, W - depth, "x")
+        z0 = float(self.z_sidewalk(s, x0, sidewalk_w - depth)) - 0.3
+        f = self.frame(s, x0, sidewalk_w - depth, "x")
         vr = self.toward_facade(f, s, depth)
         self.mesh.add_box(f, (0.0, x1 - x0), vr, (z0, z0 + sd["facade_h"]),
                           {"front": C.OTHER, "back": C.OTHER, "right": C.OTHER, "left": C.OTHER}, oid)
         self.objects["obstacles"].append({"id": oid, "what": "building projection", "side": s})
-        self._narrows(s, W - depth)
+        self._narrows(s, sidewalk_w - depth)
         self.reserve(s, x0, x1)
 
     def _narrows(self, s, clear_m):
@@ -204,16 +205,16 @@ class _Street:
     def add_facade(self, s, recesses):
         """Facade wall behind side *s*'s sidewalk; *recesses*: list of (x0, x1, depth)."""
         sd = self.side[s]
-        W = sd["width"]
-        pts = [(0.0, W)]
+        sidewalk_w = sd["width"]
+        pts = [(0.0, sidewalk_w)]
         for x0, x1, depth in sorted(recesses):
-            pts += [(x0, W), (x0, W + depth), (x1, W + depth), (x1, W)]
-        pts.append((self.L, W))
+            pts += [(x0, sidewalk_w), (x0, sidewalk_w + depth), (x1, sidewalk_w + depth), (x1, sidewalk_w)]
+        pts.append((self.L, sidewalk_w))
         fid = self.new_id()
         for (xa, da), (xb, db) in zip(pts[:-1], pts[1:]):
             n = max(2, int(np.ceil(max(abs(xb - xa), abs(db - da)) / 0.5)) + 1)
             xs, ds = np.linspace(xa, xb, n), np.linspace(da, db, n)
-            base = self.z_sidewalk(s, xs, np.minimum(ds, W)) - 0.3
+            base = self.z_sidewalk(s, xs, np.minimum(ds, sidewalk_w)) - 0.3
             xy = self.xy(s, xs, ds)
             self.mesh.add_wall(np.column_stack([xy, base]), np.column_stack([xy, base + sd["facade_h"]]),
                                C.OTHER, fid)
@@ -254,11 +255,11 @@ class _Street:
         a riser coplanar with a wall).
         """
         sd = self.side[s]
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         riser = float(self.rng.uniform(0.14, 0.18))
         tread = float(self.rng.uniform(0.28, 0.34))
         porch = float(self.rng.uniform(1.2, 1.6))
-        d_start = W - protrude_steps * tread
+        d_start = sidewalk_w - protrude_steps * tread
         xm = x0 + width / 2
         z_base = float(self.z_sidewalk(s, xm, d_start))
         depth_in = (n - 1) * tread + porch - protrude_steps * tread
@@ -280,13 +281,13 @@ class _Street:
     def add_l_stair(self, s, x0, width, n1, n2):
         """L-shaped stair: a flight along the facade, a landing, a flight into a recess."""
         sd = self.side[s]
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         riser = float(self.rng.uniform(0.15, 0.17))
         tread = float(self.rng.uniform(0.29, 0.33))
         porch = 1.3
         sid = self.new_id()
-        d_in = W - width  # flight 1 runs along +x against the facade
-        z_base = float(self.z_sidewalk(s, x0, (d_in + W) / 2))
+        d_in = sidewalk_w - width  # flight 1 runs along +x against the facade
+        z_base = float(self.z_sidewalk(s, x0, (d_in + sidewalk_w) / 2))
         f1 = self.frame(s, x0, d_in, "x")
         v1 = self.toward_facade(f1, s, width)
         r1, t1, z1, end1 = self.add_flight(f1, 0.0, z_base, n1, riser, tread, v1, width, sid)
@@ -295,7 +296,7 @@ class _Street:
         self.add_railing(f1, (0.0, end1), vrail, z_base, z1, sid)
         self._narrows(s, d_in - 0.05)  # flight 1 and its railing stand on the sidewalk
         xl = x0 + end1 - width  # the landing spans the last `width` metres of flight 1's box
-        f2 = self.frame(s, xl + (width if s == 1 else 0.0), W, "in")
+        f2 = self.frame(s, xl + (width if s == 1 else 0.0), sidewalk_w, "in")
         r2, t2, z2, _ = self.add_flight(f2, 0.0, z1, n2, riser, tread, (0.0, width), porch, sid)
         x1 = x0 + end1
         self.reserve(s, x0 - 0.2, x1 + 0.2)
@@ -317,8 +318,8 @@ class _Street:
         those of a level street.)
         """
         sd = self.side[s]
-        W = sd["width"]
-        d0 = W - depth
+        sidewalk_w = sd["width"]
+        d0 = sidewalk_w - depth
         z_ground = float(self.z_sidewalk(s, x0, d0))
         tid, rid, stid = self.new_id(), self.new_id(), self.new_id()
         # the stair at the far end, ascending toward -x onto the terrace: its foot's height
@@ -486,27 +487,27 @@ class _Street:
     def add_garden_slope(self, s, x0, x1, rise, n_bushes):
         """A sloping garden bed (other) behind the sidewalk with bushes on it."""
         sd = self.side[s]
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         depth = 4.0
         gid = self.new_id()
 
         def z0(X):
-            return self.z_sidewalk(s, X, W) + 0.15  # a 15 cm edging above the sidewalk
+            return self.z_sidewalk(s, X, sidewalk_w) + 0.15  # a 15 cm edging above the sidewalk
 
         def z_garden(X, Y):
-            d = s * Y - self.Wr / 2 - W
+            d = s * Y - self.Wr / 2 - sidewalk_w
             return z0(X) + rise * np.clip(d / depth, 0.0, 1.0)
 
-        self.mesh.add_heightfield(lambda u, v: self.xy(s, u, W + v), z_garden, (x0, x1), (0.0, depth), 0.25,
+        self.mesh.add_heightfield(lambda u, v: self.xy(s, u, sidewalk_w + v), z_garden, (x0, x1), (0.0, depth), 0.25,
                                   C.OTHER, gid)
         xs = np.linspace(x0, x1, int((x1 - x0) / 0.5) + 1)
-        edge = self.xy(s, xs, W)
-        self.mesh.add_wall(np.column_stack([edge, self.z_sidewalk(s, xs, W) - 0.05]),
+        edge = self.xy(s, xs, sidewalk_w)
+        self.mesh.add_wall(np.column_stack([edge, self.z_sidewalk(s, xs, sidewalk_w) - 0.05]),
                            np.column_stack([edge, z0(xs)]), C.OTHER, gid)
         for _ in range(n_bushes):
             x = float(self.rng.uniform(x0 + 1, x1 - 1))
             d = float(self.rng.uniform(0.8, depth - 0.5))
-            xy = self.xy(s, x, W + d)
+            xy = self.xy(s, x, sidewalk_w + d)
             r = float(self.rng.uniform(0.4, 0.9))
             self.add_bush((xy[0], xy[1], float(z_garden(xy[0], xy[1])) + 0.5 * r), r)
         self.objects["obstacles"].append({"id": gid, "what": "garden slope", "side": s,
@@ -516,20 +517,20 @@ class _Street:
     def add_plaza(self, s, x0, x1, depth_front, rise, n_steps):
         """A plaza at sidewalk level, rising to a terrace by a wide stair cut into a retaining wall."""
         sd = self.side[s]
-        W = sd["width"]
+        sidewalk_w = sd["width"]
         pid, tid, stid, wid = self.new_id(), self.new_id(), self.new_id(), self.new_id()
-        plaza_d = (W, W + depth_front)
+        plaza_d = (sidewalk_w, sidewalk_w + depth_front)
 
         def z_plaza(X, Y):  # the plaza continues the sidewalk's surface, level beyond its outer edge
-            return self.z_sidewalk(s, X, np.minimum(s * Y - self.Wr / 2, W))
+            return self.z_sidewalk(s, X, np.minimum(s * Y - self.Wr / 2, sidewalk_w))
 
         self.mesh.add_heightfield(lambda u, v: self.xy(s, u, v), z_plaza, (0.0, self.L), plaza_d, 0.25,
                                   C.SIDEWALK, pid)
         riser = rise / n_steps
         tread = float(self.rng.uniform(0.33, 0.38))
-        d_wall = W + depth_front
+        d_wall = sidewalk_w + depth_front
         back = 10.0
-        z_wall_base = float(self.z_sidewalk(s, (x0 + x1) / 2, W))
+        z_wall_base = float(self.z_sidewalk(s, (x0 + x1) / 2, sidewalk_w))
         z_top = z_wall_base + rise
         # the stair cut into the wall, ascending away from the road: n - 1 boxes, the last
         # riser is the face of the terrace block behind them
@@ -556,8 +557,9 @@ class _Street:
                                                          base_z=z_wall_base))
         self.objects["sidewalks"].append({"id": pid, "side": s, "what": "plaza", "width_m": depth_front,
                                           "min_width_m": depth_front,
-                                          "footprint": self.xy(s, np.array([0, self.L, self.L, 0]),
-                                                               np.array([W, W, d_wall, d_wall])).tolist()})
+                                          "footprint": self.xy(
+                                              s, np.array([0, self.L, self.L, 0]),
+                                              np.array([sidewalk_w, sidewalk_w, d_wall, d_wall])).tolist()})
         self.objects["sidewalks"].append({"id": tid, "side": s, "what": "terrace", "elevation_m": rise,
                                           "width_m": back, "min_width_m": back})
         self.objects["obstacles"].append({"id": wid, "what": "retaining wall", "side": s, "height_m": rise})
@@ -574,23 +576,23 @@ class _Street:
 def _setup_sides(st, rng, kind):
     for s in (1, -1):
         if kind == "lowcurb":
-            H = float(rng.uniform(0.03, 0.05))
+            sidewalk_h = float(rng.uniform(0.03, 0.05))
         else:
-            H = float(rng.uniform(0.08, 0.18))
+            sidewalk_h = float(rng.uniform(0.08, 0.18))
         width = float(rng.uniform(2.5, 5.0)) if kind != "plaza" or s == -1 else float(rng.uniform(3.0, 4.0))
-        st.side[s] = {"H": H, "width": width, "lowered": [], "facade_h": float(rng.uniform(8.0, 16.0))}
+        st.side[s] = {"H": sidewalk_h, "width": width, "lowered": [], "facade_h": float(rng.uniform(8.0, 16.0))}
     if kind == "street":
         st.side[-1]["width"] = float(rng.uniform(4.5, 5.5))  # room for the terrace
     # a zebra crossing: lowered curbs and curb ramps on both sides
     xc = float(rng.uniform(0.3, 0.4) * st.L)
     cw = 4.0
     for s in (1, -1):
-        H = st.side[s]["H"]
+        sidewalk_h = st.side[s]["H"]
         h_low = float(rng.uniform(0.0, 0.02))
         slope = float(rng.uniform(0.06, 0.10))
         # the sidewalk comes down to the lowered curb over a curb ramp (a curb lowered under
         # a sidewalk that stays up would leave its step behind the face)
-        dip = (H - h_low) / slope if H - h_low > 0.005 else 0.0
+        dip = (sidewalk_h - h_low) / slope if sidewalk_h - h_low > 0.005 else 0.0
         st.side[s]["lowered"].append({"x0": xc - cw / 2, "x1": xc + cw / 2, "h": h_low, "flare": 1.0,
                                       "dip": min(dip, st.side[s]["width"] - 1.0), "purpose": "crossing"})
         st.reserve(s, xc - cw / 2 - 1.0, xc + cw / 2 + 1.0)
@@ -660,22 +662,22 @@ def _add_kind_features(st, rng, kind):
 def _add_furniture(st, rng):
     """Trees, poles, a bench and pedestrians on both sidewalks."""
     for s in (1, -1):
-        W = st.side[s]["width"]
+        sidewalk_w = st.side[s]["width"]
         for x in np.arange(float(rng.uniform(3, 8)), st.L - 3, float(rng.uniform(9, 13))):
-            if W >= 3.0 and st.free(s, x - 0.8, x + 0.8):
+            if sidewalk_w >= 3.0 and st.free(s, x - 0.8, x + 0.8):
                 st.add_tree(s, float(x), 1.0)
                 st.reserve(s, x - 0.8, x + 0.8)
         for x in np.arange(float(rng.uniform(5, 15)), st.L - 2, 20.0):
             if st.free(s, x - 0.3, x + 0.3, margin=0.2):
                 st.add_pole(s, float(x), 0.4)
         xb = _place(st, s, 2.0)
-        if xb is not None and W >= 3.0:
-            st.add_bench(s, xb, W - 0.7)
+        if xb is not None and sidewalk_w >= 3.0:
+            st.add_bench(s, xb, sidewalk_w - 0.7)
             st.reserve(s, xb, xb + 1.8)
         for _ in range(int(rng.integers(1, 4))):
             xp = _place(st, s, 0.5)
             if xp is not None:
-                st.add_pedestrian(s, xp, float(rng.uniform(0.8, W - 0.6)))
+                st.add_pedestrian(s, xp, float(rng.uniform(0.8, sidewalk_w - 0.6)))
 
 
 def _add_cars(st, rng, kind, xc, cw):
