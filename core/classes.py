@@ -1,4 +1,4 @@
-"""Class codes of the output contract (METHOD.md section 2).
+"""Class codes of the output contract (docs/method.md section 2).
 
 Codes above 31 need LAS point formats 6-10 (8-bit classification).
 """

@@ -2,7 +2,7 @@
 
 Every scene is built from surfaces sampled on a jittered grid (about 4 cm spacing, a few
 millimetres of Gaussian noise across the surface), each point labelled with its true class
-(METHOD.md section 2), so the expected attributes are known exactly. No QGIS needed.
+(docs/method.md section 2), so the expected attributes are known exactly. No QGIS needed.
 """
 import math
 

@@ -1,4 +1,4 @@
-"""Accessibility layers from a classified cloud (METHOD.md section 4), QGIS-free.
+"""Accessibility layers from a classified cloud (docs/method.md section 4), QGIS-free.
 
 :func:`extract_features` turns classified points into one record per real object (curbs,
 stairs, steps, sidewalks, ramps, roads, barriers) with measured attributes and the
@@ -31,7 +31,7 @@ def extract_features(xyz, classification, standard="iso21542", progress=None):
     Parameters
     ----------
     xyz : ndarray (N, 3), local coordinates (m)
-    classification : ndarray (N,), METHOD.md section 2 codes
+    classification : ndarray (N,), class codes of docs/method.md section 2
     standard : str or Standard
         A profile id (see :data:`STANDARD_IDS`) or a path to a profile JSON.
     progress : callable(float), optional; may raise ``Cancelled``

@@ -218,7 +218,7 @@ def extract_curbs(xyz, cls, standard, section_step_m=1.0, cell_m=0.2, min_length
     Parameters
     ----------
     xyz : ndarray (N, 3), local coordinates (m)
-    cls : ndarray (N,), METHOD.md section 2 codes
+    cls : ndarray (N,), class codes of docs/method.md section 2
     standard : Standard
     section_step_m : float
         Distance between cross sections (m).
@@ -231,31 +231,24 @@ def extract_curbs(xyz, cls, standard, section_step_m=1.0, cell_m=0.2, min_length
         curb (m): above the highest curb, below car bodies.
     refine_below_m : float
         Sections measured lower than this (m; 1.5 times the lowered-curb limit of ISO
-        21542 and the ADA, under the lowest raised curbs of the benchmark's low-curb
-        streets) are measured again at the face position that fits the profile best
-        (:func:`_changepoint_height`): on the attribute benchmark the lowered stretches'
-        height error fell from 1.41 to 0.75 cm and 77 -> 86 % of them were found; the
-        raised ones' error stayed at 0.20-0.21 cm.
+        21542 and the ADA, under the lowest raised curbs of low-curb streets) are measured
+        again at the face position that fits the profile best
+        (:func:`_changepoint_height`): a lowered curb's small step is measured at the step
+        and not a few centimetres up or down its ramp, while a raised curb keeps its plain
+        face's height.
 
     Returns
     -------
     list of dict, one per stretch: ``geometry`` (LineString, local frame) and the fields of
     schema.LAYERS['curbs']; plus ``sections`` (list of (x, y, height_m)) for inspection.
+
+    The steps: the road edge's centre lines (:func:`_road_edge_lines`); the ground points
+    the cross sections are fitted to (:func:`_ground_points`); along each line, the height
+    of every cross section (:func:`_line_heights`), its kerb type
+    (:func:`_section_kinds`) and the stretches of one type (:func:`_stretches`).
     """
     lines = _road_edge_lines(xyz, cls, cell_m, min_length_m)
-    ground = np.isin(cls, (C.ROAD, C.SIDEWALK, C.RAMP, C.CURB))
-    # 'other' points just above the nearest road point count as the walk side too: where
-    # the classifier found the curb but called the ground behind it other (real scans),
-    # its height can still be measured; cars, walls and trees stand higher
-    road_idx = np.flatnonzero(cls == C.ROAD)
-    other = np.flatnonzero(cls == C.OTHER)
-    if len(road_idx) and len(other):
-        dist, nearest = cKDTree(xyz[road_idx, :2]).query(xyz[other, :2], distance_upper_bound=1.5)
-        ok = np.isfinite(dist)
-        dz = np.full(len(other), np.inf)
-        dz[ok] = xyz[other[ok], 2] - xyz[road_idx[nearest[ok]], 2]
-        ground[other[(dz > -0.05) & (dz < low_other_m)]] = True
-    gi = np.flatnonzero(ground)
+    gi = np.flatnonzero(_ground_points(xyz, cls, low_other_m))
     if len(gi) == 0 or not lines:
         return []
     tree = cKDTree(xyz[gi, :2])
@@ -267,78 +260,131 @@ def extract_curbs(xyz, cls, standard, section_step_m=1.0, cell_m=0.2, min_length
         stations, samples, tangent = resample_polyline(path, section_step_m)
         if len(stations) < 2:
             continue
-        heights = np.full(len(stations), np.nan)
-        near = tree.query_ball_point(samples[:, :2], 0.9)
-        for k, (c, t, nb) in enumerate(zip(samples[:, :2], tangent, near)):
-            nb = np.asarray(nb, dtype=np.int64)
-            if len(nb) < 10:
-                continue
-            rel = xyz[gi[nb], :2] - c
-            along = rel @ t
-            off = rel @ np.array([-t[1], t[0]])
-            r = is_road[nb]
-            if r.sum() < 5 or (~r).sum() < 5:
-                continue
-            sign = np.sign(np.median(off[r])) or 1.0
-            d = off * sign
-            band = np.abs(along) <= 0.5 * section_step_m + 0.05
-            z = xyz[gi[nb], 2]
-            # the face: between the road points nearest the walk side and the walk points
-            # nearest the road (the line itself may sit a cell off)
-            rb, wb = band & r & (d > -0.3), band & ~r & ~is_curb[nb] & (d < 0.3)
-            if rb.sum() < 5 or wb.sum() < 5:
-                continue
-            face0 = 0.5 * (np.percentile(d[rb], 2) + np.percentile(d[wb], 98))
-            heights[k] = _section_height(d[band], z[band], r[band], is_curb[nb][band], face0,
-                                         refine_below_m=refine_below_m)
-        bad = ~np.isfinite(heights)
-        if bad.all():
+        heights = _line_heights(xyz, gi, tree, is_road, is_curb, samples, tangent, section_step_m, refine_below_m)
+        if not np.isfinite(heights).any():
             continue
-        # the kerb type of a section from the median of it and its neighbours (one noisy
-        # section does not start a stretch); runs of one section join their closer neighbour
-        padded = np.r_[heights[:1], heights, heights[-1:]]
-        with np.errstate(all="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-nan windows stay nan
-            smooth = np.nanmedian(np.column_stack([padded[:-2], padded[1:-1], padded[2:]]), axis=1)
-        smooth[bad] = np.nan
-        kinds = np.full(len(heights), "", dtype=object)
-        kinds[~bad] = kerb_type(smooth[~bad], standard)
-        for _ in range(3):
-            starts = np.flatnonzero(np.r_[True, kinds[1:] != kinds[:-1]])
-            lengths = np.diff(np.r_[starts, len(kinds)])
-            short = [st for st, n in zip(starts, lengths) if n == 1 and kinds[st] and 0 < st < len(kinds) - 1]
-            if not short:
-                break
-            for st in short:
-                left, right = kinds[st - 1], kinds[st + 1]
-                if left and right:
-                    kinds[st] = left if abs(heights[st - 1] - heights[st]) <= abs(heights[st + 1] - heights[st]) else right
-        total = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
-        start = 0
-        for k in range(1, len(kinds) + 1):
-            if k < len(kinds) and kinds[k] == kinds[start]:
-                continue
-            kind, run = kinds[start], slice(start, k)
-            if kind:
-                h = heights[run]
-                s0 = max(0.0, stations[start] - 0.5 * section_step_m)
-                s1 = min(total, stations[k - 1] + 0.5 * section_step_m)
-                geom = _substring(path, s0, s1)
-                if geom.geom_type == "LineString" and geom.length > 0:
-                    # the median: the section on a transition to another kerb type is not the stretch
-                    mean_h = float(np.median(h))
-                    n_curb = 0
-                    if curb_tree is not None:
-                        pts = np.asarray(geom.coords)[:, :2]
-                        n_curb = len(set().union(*curb_tree.query_ball_point(
-                            resample_polyline(pts, 0.25)[1], 0.3))) if len(pts) >= 2 else 0
-                    wheel = curb_wheelchair(kind, mean_h, standard)
-                    out.append({
-                        "geometry": geom, "kerb": kind, "height_m": round(mean_h, 4),
-                        "height_min_m": round(float(h.min()), 4), "height_max_m": round(float(h.max()), 4),
-                        "length_m": round(geom.length, 3), "barrier": int(wheel == "no"), "wheelchair": wheel,
-                        "point_count": int(n_curb), "section_count": int(len(h)),
-                        "sections": np.column_stack([samples[run, :2], h]).tolist(),
-                    })
-            start = k
+        kinds = _section_kinds(heights, standard)
+        out.extend(_stretches(path, stations, samples, heights, kinds, section_step_m, curb_tree, standard))
     return out
+
+
+def _ground_points(xyz, cls, low_other_m):
+    """The points (N,) bool a curb's cross sections are fitted to: road, sidewalk, ramp
+    and curb, and 'other' points up to *low_other_m* above the nearest road point.
+
+    Where the classifier found the curb but called the ground behind it other (real
+    scans), its height can still be measured; cars, walls and trees stand higher.
+    """
+    ground = np.isin(cls, (C.ROAD, C.SIDEWALK, C.RAMP, C.CURB))
+    road_idx = np.flatnonzero(cls == C.ROAD)
+    other = np.flatnonzero(cls == C.OTHER)
+    if len(road_idx) and len(other):
+        dist, nearest = cKDTree(xyz[road_idx, :2]).query(xyz[other, :2], distance_upper_bound=1.5)
+        ok = np.isfinite(dist)
+        dz = np.full(len(other), np.inf)
+        dz[ok] = xyz[other[ok], 2] - xyz[road_idx[nearest[ok]], 2]
+        ground[other[(dz > -0.05) & (dz < low_other_m)]] = True
+    return ground
+
+
+def _line_heights(xyz, gi, tree, is_road, is_curb, samples, tangent, section_step_m, refine_below_m):
+    """The curb height (S,) of every cross section of one road edge line (nan where it
+    cannot be measured; :func:`_section_height`).
+
+    *gi* (G,): the ground points, *tree* their tree in plan, *is_road* and *is_curb* (G,)
+    their classes; *samples* (S, 2+) and *tangent* (S, 2): the sections' centres and the
+    line's direction there.
+    """
+    heights = np.full(len(samples), np.nan)
+    near = tree.query_ball_point(samples[:, :2], 0.9)
+    for k, (c, t, nb) in enumerate(zip(samples[:, :2], tangent, near)):
+        nb = np.asarray(nb, dtype=np.int64)
+        if len(nb) < 10:
+            continue
+        rel = xyz[gi[nb], :2] - c
+        along = rel @ t
+        off = rel @ np.array([-t[1], t[0]])
+        r = is_road[nb]
+        if r.sum() < 5 or (~r).sum() < 5:
+            continue
+        sign = np.sign(np.median(off[r])) or 1.0
+        d = off * sign
+        band = np.abs(along) <= 0.5 * section_step_m + 0.05
+        z = xyz[gi[nb], 2]
+        # the face: between the road points nearest the walk side and the walk points
+        # nearest the road (the line itself may sit a cell off)
+        rb, wb = band & r & (d > -0.3), band & ~r & ~is_curb[nb] & (d < 0.3)
+        if rb.sum() < 5 or wb.sum() < 5:
+            continue
+        face0 = 0.5 * (np.percentile(d[rb], 2) + np.percentile(d[wb], 98))
+        heights[k] = _section_height(d[band], z[band], r[band], is_curb[nb][band], face0,
+                                     refine_below_m=refine_below_m)
+    return heights
+
+
+def _section_kinds(heights, standard):
+    """The kerb type (S,) object of every cross section ('' where unmeasured).
+
+    A section's type comes from the median of it and its neighbours (one noisy section
+    does not start a stretch); runs of one section join their closer neighbour.
+    """
+    bad = ~np.isfinite(heights)
+    padded = np.r_[heights[:1], heights, heights[-1:]]
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-nan windows stay nan
+        smooth = np.nanmedian(np.column_stack([padded[:-2], padded[1:-1], padded[2:]]), axis=1)
+    smooth[bad] = np.nan
+    kinds = np.full(len(heights), "", dtype=object)
+    kinds[~bad] = kerb_type(smooth[~bad], standard)
+    for _ in range(3):
+        starts = np.flatnonzero(np.r_[True, kinds[1:] != kinds[:-1]])
+        lengths = np.diff(np.r_[starts, len(kinds)])
+        short = [st for st, n in zip(starts, lengths) if n == 1 and kinds[st] and 0 < st < len(kinds) - 1]
+        if not short:
+            break
+        for st in short:
+            left, right = kinds[st - 1], kinds[st + 1]
+            if left and right:
+                closer_left = abs(heights[st - 1] - heights[st]) <= abs(heights[st + 1] - heights[st])
+                kinds[st] = left if closer_left else right
+    return kinds
+
+
+def _stretches(path, stations, samples, heights, kinds, section_step_m, curb_tree, standard):
+    """The curb records of one road edge line *path* (P, 2): one per run of sections of
+    one kerb type (:func:`_stretch_record`)."""
+    out = []
+    total = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+    start = 0
+    for k in range(1, len(kinds) + 1):
+        if k < len(kinds) and kinds[k] == kinds[start]:
+            continue
+        kind, run = kinds[start], slice(start, k)
+        if kind:
+            s0 = max(0.0, stations[start] - 0.5 * section_step_m)
+            s1 = min(total, stations[k - 1] + 0.5 * section_step_m)
+            geom = _substring(path, s0, s1)
+            if geom.geom_type == "LineString" and geom.length > 0:
+                out.append(_stretch_record(geom, kind, heights[run], samples[run, :2], curb_tree, standard))
+        start = k
+    return out
+
+
+def _stretch_record(geom, kind, h, centres, curb_tree, standard):
+    """The record of one stretch: its line *geom*, kerb type *kind*, the heights *h* (R,)
+    of its sections and their *centres* (R, 2)."""
+    # the median: the section on a transition to another kerb type is not the stretch
+    mean_h = float(np.median(h))
+    n_curb = 0
+    if curb_tree is not None:
+        pts = np.asarray(geom.coords)[:, :2]
+        n_curb = len(set().union(*curb_tree.query_ball_point(
+            resample_polyline(pts, 0.25)[1], 0.3))) if len(pts) >= 2 else 0
+    wheel = curb_wheelchair(kind, mean_h, standard)
+    return {
+        "geometry": geom, "kerb": kind, "height_m": round(mean_h, 4),
+        "height_min_m": round(float(h.min()), 4), "height_max_m": round(float(h.max()), 4),
+        "length_m": round(geom.length, 3), "barrier": int(wheel == "no"), "wheelchair": wheel,
+        "point_count": int(n_curb), "section_count": int(len(h)),
+        "sections": np.column_stack([centres, h]).tolist(),
+    }

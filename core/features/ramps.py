@@ -1,5 +1,5 @@
 """Ramps: slopes between levels (class 68) and curb ramps (the sidewalk's dip to a
-lowered curb, METHOD.md section 2), with slopes, run, rise and compliance.
+lowered curb, docs/method.md section 2), with slopes, run, rise and compliance.
 
 A ramp's direction of travel is the axis of its outline closest to the gradient of a plane
 fitted to its points; running slope = gradient along it, cross slope = across it. A curb

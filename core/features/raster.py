@@ -110,9 +110,8 @@ def polygonize(mask, grid, simplify=True):
 
 
 #: radius (cells) up to which :func:`dilate_disk` builds the disk from its columns; above it
-#: a Euclidean distance transform is as cheap (street 3's 2053 x 1626 sidewalk grid: 40 ms
-#: per dilation at 5 cells and 100 ms at 12, against 200-250 ms for the transform; from
-#: about 20 cells on both take 200 ms)
+#: a Euclidean distance transform is as cheap (the columns' cost grows with the radius, the
+#: transform's does not)
 _COLUMNS_MAX_RADIUS = 12
 
 
@@ -157,8 +156,8 @@ def gaussian_filter(image, sigma_cells, truncate=4.0):
 
     The rows are cut into one block per thread, each filtered with the kernel's reach of
     rows around it: a row's result only reads rows within that reach, so every block's
-    own rows come out as in one call (scipy's filter is one thread; on street 3's
-    sidewalk grid two calls took 1.4 s of the layers' 9 s).
+    own rows come out as in one call (scipy's filter runs on one thread, and the
+    sidewalks' walk level calls it twice on a grid of millions of cells).
     """
     from ..parallel import map_chunks, n_threads
 
@@ -196,7 +195,7 @@ def fill_holes(mask):
     """``ndimage.binary_fill_holes(mask)`` of a 2-D mask, in one labelling pass.
 
     scipy grows the outside in from the border one dilation at a time, as many times as
-    the widest background runs (0.3 s per call on street 3's sidewalk grid). Here the
+    the widest background runs (slow on a sidewalk's grid of millions of cells). Here the
     background's 4-connected parts (scipy's default structure) are labelled once; the
     holes are those that do not touch the array's edge. O(C).
     """

@@ -1,4 +1,4 @@
-"""The accessibility layers: names, geometry types and fields (METHOD.md section 4).
+"""The accessibility layers: names, geometry types and fields (docs/method.md section 4).
 
 Field names follow the OpenStreetMap / OpenSidewalks keys where one exists (``kerb``,
 ``step_count``, ``incline``, ``wheelchair``, ``highway``, ``footway``); measured values

@@ -13,6 +13,8 @@ between the walk and the road (a parked car) is walk; the walk runs on to its cu
 interpolated between the stretches of curb seen between parked cars (:func:`curb_side`);
 and a width runs on to the wall or curb just beyond the last scan row.
 """
+import dataclasses
+
 import numpy as np
 from scipy import ndimage
 
@@ -58,78 +60,153 @@ def min_clear_width(mask, cell_m, axis, edge_known=None, end_margin_m=0.5, windo
     width_m : float
     where_ij : (i, j) float cell indices of the narrowest section's middle
 
-    Cross sections two cells thick are cut perpendicular to *axis*; a section's clear width
-    is its longest run of walkable cells (a gap of more than 1.5 cells ends a run). O(C log C).
+    The steps: cross sections two cells thick are cut perpendicular to *axis*, a
+    section's clear width being its longest run of walkable cells (a gap of more than 1.5
+    cells ends a run; :func:`_cross_sections`); runs are carried on to an edge just beyond
+    them (:func:`_carry_to_edges`); the sections whose widest run ends against something
+    seen are trusted (:func:`_trusted_sections`); the narrowest of their windowed medians
+    is the width (:func:`_narrowest`). O(C log C).
     """
     ii, jj = np.nonzero(mask)
     if len(ii) < 4:
         return 0.0, (float(np.mean(ii)) if len(ii) else 0.0, float(np.mean(jj)) if len(jj) else 0.0)
     pts = np.column_stack([ii, jj]).astype(np.float64)
+    sec = _cross_sections(pts, axis)
+    if edge_known is not None:
+        sec.run_len = _carry_to_edges(sec, edge_known, int(np.floor(edge_gap_m / cell_m)))
+    width = np.zeros(sec.n_sl)
+    np.maximum.at(width, sec.run_slice, sec.run_len)
+    best_run = np.full(sec.n_sl, -1)
+    is_best = sec.run_len >= width[sec.run_slice] - 1e-9
+    best_run[sec.run_slice[is_best]] = np.flatnonzero(is_best)
+    real = _trusted_sections(sec, pts, is_best, edge_known, observed, observed_min)
+    k, w = _narrowest(width, real, cell_m, end_margin_m, window_m)
+    if not np.isfinite(w):
+        return 0.0, tuple(pts.mean(axis=0))
+    r = best_run[k]
+    mid_v = 0.5 * (sec.sv[sec.first[r]] + sec.sv[sec.last[r]])
+    mid_u = sec.u0 + 2.0 * k + 1.0
+    where = mid_u * axis + mid_v * sec.perp
+    return w * cell_m, (float(where[0]), float(where[1]))
+
+
+@dataclasses.dataclass
+class _Sections:
+    """The runs of walkable cells along the cross sections of a mask (:func:`min_clear_width`).
+
+    Attributes
+    ----------
+    axis, perp : ndarray (2,)
+        Direction of travel and across it, in cell-index space.
+    u0 : float
+        The smallest position of a cell along *axis* (cells).
+    sv : ndarray (C,)
+        Positions across (along *perp*) of the cells, sorted by section, then across.
+    order : ndarray (C,) int
+        The cells (rows of the points given) in that order.
+    first, last : ndarray (R,) int
+        Each run's first and last cell in that order.
+    run_slice : ndarray (R,) int
+        The section of each run.
+    run_len : ndarray (R,) float
+        Each run's length across (cells).
+    n_sl : int
+        Number of sections.
+    """
+
+    axis: np.ndarray
+    perp: np.ndarray
+    u0: float
+    sv: np.ndarray
+    order: np.ndarray
+    first: np.ndarray
+    last: np.ndarray
+    run_slice: np.ndarray
+    run_len: np.ndarray
+    n_sl: int
+
+    @property
+    def u_mid(self):
+        """ndarray (R,): the middle of each run's section along the axis (cells)."""
+        return self.u0 + 2.0 * self.run_slice + 1.0
+
+
+def _cross_sections(pts, axis):
+    """The cross sections, two cells thick, of the cells *pts* (C, 2) across *axis* and
+    the runs of cells along each (a gap of more than 1.5 cells ends a run): a
+    :class:`_Sections`. O(C log C)."""
     perp = np.array([-axis[1], axis[0]])
     u, v = pts @ axis, pts @ perp
     sl = np.floor((u - u.min()) / 2.0).astype(np.int64)
     order = np.lexsort((v, sl))
     sv, ss = v[order], sl[order]
     new_run = np.r_[True, (np.diff(ss) != 0) | (np.diff(sv) > 1.5)]
-    run = np.cumsum(new_run) - 1
     first = np.flatnonzero(new_run)
     last = np.r_[first[1:] - 1, len(sv) - 1]
-    run_len = sv[last] - sv[first] + 1.0
-    run_slice = ss[first]
-    n_sl = int(sl.max()) + 1
-    if edge_known is not None:
-        u_mid = u.min() + 2.0 * run_slice + 1.0
-        reach = int(np.floor(edge_gap_m / cell_m))
-        if reach > 0:
-            # the cells between a run's end and an edge just beyond it belong to the run
-            k = np.arange(1, reach + 1)
-            for end, sign in ((sv[first], -1.0), (sv[last], 1.0)):
-                hit = _cells_at(edge_known, u_mid, end[:, None] + sign * k[None, :], axis, perp)
-                run_len = run_len + np.where(hit.any(axis=1), hit.argmax(axis=1), 0)  # cells before the edge
-    width = np.zeros(n_sl)
-    np.maximum.at(width, run_slice, run_len)
-    best_run = np.full(n_sl, -1)
-    is_best = run_len >= width[run_slice] - 1e-9
-    best_run[run_slice[is_best]] = np.flatnonzero(is_best)
+    return _Sections(axis=axis, perp=perp, u0=u.min(), sv=sv, order=order, first=first, last=last,
+                     run_slice=ss[first], run_len=sv[last] - sv[first] + 1.0, n_sl=int(sl.max()) + 1)
+
+
+def _carry_to_edges(sec, edge_known, reach):
+    """The runs' lengths (R,) with the cells between a run's end and an *edge_known* cell
+    at most *reach* cells beyond it counted in (the run belongs to them)."""
+    run_len = sec.run_len
+    if reach > 0:
+        k = np.arange(1, reach + 1)
+        for end, sign in ((sec.sv[sec.first], -1.0), (sec.sv[sec.last], 1.0)):
+            hit = _cells_at(edge_known, sec.u_mid, end[:, None] + sign * k[None, :], sec.axis, sec.perp)
+            run_len = run_len + np.where(hit.any(axis=1), hit.argmax(axis=1), 0)  # cells before the edge
+    return run_len
+
+
+def _trusted_sections(sec, pts, is_best, edge_known, observed, observed_min):
+    """Sections (n_sl,) bool whose widest run (*is_best*, (R,)) ends against observed
+    non-walkable cells on both sides and is at least *observed_min* seen; when none is,
+    those that end against something seen (see :func:`min_clear_width`)."""
+    first, last = sec.first, sec.last
     if edge_known is not None:
         # a run's ends are real edges when observed non-walkable cells lie just beyond them
         known = ndimage.binary_dilation(edge_known, iterations=2)
-        ends_ok = (_cells_at(known, u_mid, sv[first] - 1.5, axis, perp)
-                   & _cells_at(known, u_mid, sv[last] + 1.5, axis, perp))
+        ends_ok = (_cells_at(known, sec.u_mid, sec.sv[first] - 1.5, sec.axis, sec.perp)
+                   & _cells_at(known, sec.u_mid, sec.sv[last] + 1.5, sec.axis, sec.perp))
     else:
         ends_ok = np.ones(len(first), bool)
     ends_known = ends_ok.copy()
     if observed is not None:
-        seen = observed[pts[order, 0].astype(np.int64), pts[order, 1].astype(np.int64)].astype(np.int64)
+        seen = observed[pts[sec.order, 0].astype(np.int64), pts[sec.order, 1].astype(np.int64)].astype(np.int64)
         ends_ok &= np.add.reduceat(seen, first) >= observed_min * (last - first + 1)
-    real = np.zeros(n_sl, bool)
-    real[run_slice[is_best & ends_ok]] = True
+    real = np.zeros(sec.n_sl, bool)
+    real[sec.run_slice[is_best & ends_ok]] = True
     if not real.any() and observed is not None and edge_known is not None:
         # none seen enough: the sections that end against something seen
-        real[run_slice[is_best & ends_known]] = True
+        real[sec.run_slice[is_best & ends_known]] = True
+    return real
+
+
+def _narrowest(width, real, cell_m, end_margin_m, window_m):
+    """The section (int) with the narrowest windowed median of *width* (n_sl,) cells over
+    the *real* sections (all of them when none is), away from the ends, and that median
+    (cells; inf when no section has a width)."""
+    n_sl = len(width)
     margin = int(np.ceil(end_margin_m / (2 * cell_m)))
     win = max(1, int(round(window_m / (2 * cell_m))))
     measured = np.arange(n_sl)[margin:n_sl - margin] if n_sl > 2 * margin + win else np.arange(n_sl)
-
-    def windowed(w_sl):
-        present = w_sl > 0
-        return np.array([np.median(w_sl[max(0, k - win // 2):k + win // 2 + 1][present[max(0, k - win // 2):k + win // 2 + 1]])
-                         if present[max(0, k - win // 2):k + win // 2 + 1].any() else np.inf for k in measured])
-
     # sections that end against something seen; all of them when none does
-    med = windowed(np.where(real, width, 0.0))
+    med = _windowed_median(np.where(real, width, 0.0), measured, win)
     if not np.isfinite(med).any():
-        med = windowed(width)
-    k = int(measured[np.argmin(med)])
-    w = float(np.min(med))
-    if not np.isfinite(w):
-        return 0.0, tuple(pts.mean(axis=0))
-    r = best_run[k]
-    mid_v = 0.5 * (sv[first[r]] + sv[last[r]])
-    mid_u = u.min() + 2.0 * k + 1.0
-    where = mid_u * axis + mid_v * perp
-    del run
-    return w * cell_m, (float(where[0]), float(where[1]))
+        med = _windowed_median(width, measured, win)
+    return int(measured[np.argmin(med)]), float(np.min(med))
+
+
+def _windowed_median(w_sl, measured, win):
+    """Median of the widths *w_sl* (n_sl,) over the *win* sections around each section of
+    *measured*, sections without a width (0) left out; inf where none has one."""
+    present = w_sl > 0
+    out = []
+    for k in measured:
+        lo, hi = max(0, k - win // 2), k + win // 2 + 1
+        out.append(np.median(w_sl[lo:hi][present[lo:hi]]) if present[lo:hi].any() else np.inf)
+    return np.array(out)
 
 
 def _cells_at(mask, u, v, axis, perp):
@@ -185,8 +262,10 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
     -------
     ndarray (H, W) bool: the cells between the walk and its curb line (not the walk's).
 
-    Cross sections are 2 cells thick, as in :func:`min_clear_width`. O(C) in the cells of
-    the walk's bounding box.
+    Cross sections are 2 cells thick, as in :func:`min_clear_width`: the walk's sections
+    and their centre line (:func:`_walk_sections`); on each side, the line of the curb
+    cells along the sections (:func:`_curb_line`), and the band from the walk's last cell
+    to it (:func:`_band_to_line`). O(C) in the cells of the walk's bounding box.
     """
     out = np.zeros(part.shape, bool)
     if np.count_nonzero(part) < 4 or not curb.any():
@@ -194,6 +273,53 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
     box = _part_box(part, int(np.ceil(near_m / cell_m)) + 2)
     p, c = part[box], curb[box]
     near = dilate_disk(p, near_m / cell_m)
+    ws = _walk_sections(p, axis)
+    max_gap = max_gap_m / (2 * cell_m)
+    for side in (1.0, -1.0):
+        cm = c & near & ws.in_range
+        cm &= (ws.v - ws.centre[np.clip(ws.sec, 0, ws.n - 1)]) * side > 0
+        if not cm.any():
+            continue
+        line = _curb_line(ws, cm, cell_m, min_cover, max_gap, outlier_m)
+        if line is not None:
+            at, valid = line
+            out[box] |= _band_to_line(ws, p, side, at, valid) & ~p
+    return out
+
+
+@dataclasses.dataclass
+class _WalkSections:
+    """The cross sections of one walk's bounding box (:func:`curb_side`).
+
+    Attributes
+    ----------
+    v : ndarray (H, W) float
+        Each cell's position across the direction of travel (cells).
+    sec : ndarray (H, W) int
+        Each cell's section (2 cells thick along the direction of travel).
+    n : int
+        Number of sections that hold the walk.
+    in_range : ndarray (H, W) bool
+        Cells of those sections.
+    has : ndarray (n,) bool
+        Sections that hold walk cells.
+    centre : ndarray (n,) float
+        The walk's median position across in each section (interpolated where it has none).
+    ks : ndarray (n,) int
+        The sections' numbers.
+    """
+
+    v: np.ndarray
+    sec: np.ndarray
+    n: int
+    in_range: np.ndarray
+    has: np.ndarray
+    centre: np.ndarray
+    ks: np.ndarray
+
+
+def _walk_sections(p, axis):
+    """The cross sections of the walk *p* (H, W) bool across *axis* (2,): a :class:`_WalkSections`."""
     perp = np.array([-axis[1], axis[0]])
     gi, gj = np.mgrid[0:p.shape[0], 0:p.shape[1]]
     u, v = gi * axis[0] + gj * axis[1], gi * perp[0] + gj * perp[1]
@@ -207,35 +333,42 @@ def curb_side(part, curb, axis, cell_m, near_m=1.0, min_cover=0.25, max_gap_m=12
     centre[keys] = med
     ks = np.arange(n)
     centre = np.interp(ks, ks[has], centre[has])
-    max_gap = max_gap_m / (2 * cell_m)
-    for side in (1.0, -1.0):
-        cm = c & near & in_range
-        cm &= (v - centre[np.clip(sec, 0, n - 1)]) * side > 0
-        if not cm.any():
-            continue
-        keys, line = group_median(sec[cm], v[cm])
-        if len(keys) < min_cover * has.sum():
-            continue
-        # a running median over 5 m drops cells off the line (a corner's return)
-        run = ndimage.median_filter(line, size=max(3, int(2.5 / cell_m) | 1), mode="nearest")
-        ok = np.abs(line - run) <= outlier_m / cell_m
-        keys, line = keys[ok], line[ok]
-        if len(keys) < max(2, min_cover * has.sum()):
-            continue
-        at = np.interp(ks, keys, line)
-        # only where a curb cell lies within half the allowed gap, or 1 m past its ends
-        pos = np.searchsorted(keys, ks).clip(1, len(keys) - 1)
-        nearest = np.minimum(np.abs(ks - keys[pos - 1]), np.abs(keys[pos] - ks))
-        inside = (ks >= keys[0]) & (ks <= keys[-1])
-        valid = np.where(inside, nearest <= max_gap / 2, nearest <= 1.0 / (2 * cell_m))
-        # the walk's last cell toward this curb, per section
-        edge = np.full(n, -np.inf)
-        np.maximum.at(edge, sec[p], v[p] * side)
-        edge = np.where(has, edge, np.nan)
-        s = np.clip(sec, 0, n - 1)
-        band = in_range & valid[s] & np.isfinite(edge[s]) & (v * side > edge[s]) & (v * side <= at[s] * side + 0.5)
-        out[box] |= band & ~p
-    return out
+    return _WalkSections(v=v, sec=sec, n=n, in_range=in_range, has=has, centre=centre, ks=ks)
+
+
+def _curb_line(ws, cm, cell_m, min_cover, max_gap, outlier_m):
+    """The curb line of one side: its position across (n,) in every section, and where
+    it holds (n,) bool; None when the curb cells *cm* (H, W) bool do not show along
+    *min_cover* of the sections. *max_gap*: in sections; see :func:`curb_side`."""
+    keys, line = group_median(ws.sec[cm], ws.v[cm])
+    if len(keys) < min_cover * ws.has.sum():
+        return None
+    # a running median over 5 m drops cells off the line (a corner's return)
+    run = ndimage.median_filter(line, size=max(3, int(2.5 / cell_m) | 1), mode="nearest")
+    ok = np.abs(line - run) <= outlier_m / cell_m
+    keys, line = keys[ok], line[ok]
+    if len(keys) < max(2, min_cover * ws.has.sum()):
+        return None
+    ks = ws.ks
+    at = np.interp(ks, keys, line)
+    # only where a curb cell lies within half the allowed gap, or 1 m past its ends
+    pos = np.searchsorted(keys, ks).clip(1, len(keys) - 1)
+    nearest = np.minimum(np.abs(ks - keys[pos - 1]), np.abs(keys[pos] - ks))
+    inside = (ks >= keys[0]) & (ks <= keys[-1])
+    valid = np.where(inside, nearest <= max_gap / 2, nearest <= 1.0 / (2 * cell_m))
+    return at, valid
+
+
+def _band_to_line(ws, p, side, at, valid):
+    """Cells (H, W) bool from the walk *p*'s last cell toward *side* (+1 or -1 across) to
+    the curb line *at* (n,), in the sections where it is *valid* (n,)."""
+    # the walk's last cell toward this curb, per section
+    edge = np.full(ws.n, -np.inf)
+    np.maximum.at(edge, ws.sec[p], ws.v[p] * side)
+    edge = np.where(ws.has, edge, np.nan)
+    s = np.clip(ws.sec, 0, ws.n - 1)
+    return (ws.in_range & valid[s] & np.isfinite(edge[s]) & (ws.v * side > edge[s])
+            & (ws.v * side <= at[s] * side + 0.5))
 
 
 def _to_edges(part, edges, radius_cells):
@@ -283,12 +416,15 @@ def _slopes(xyz, axis, step_m=2.0, samples=None):
 
 
 def sidewalk_issues(rec, standard):
+    """The rules of *standard* a sidewalk record breaks (clear width, running and cross
+    slope), as a list of text."""
     v = standard.value
     issues = []
     if rec["min_width_m"] < v("walk_clear_width_min_m"):
         issues.append(breach_text("clear width", rec["min_width_m"], "<", v("walk_clear_width_min_m"), "m", 2))
     if rec["running_slope_pct"] is not None and rec["running_slope_pct"] > v("walk_running_slope_max_pct"):
-        issues.append(breach_text("running slope", rec["running_slope_pct"], ">", v("walk_running_slope_max_pct"), "%", 1))
+        issues.append(breach_text("running slope", rec["running_slope_pct"], ">", v("walk_running_slope_max_pct"),
+                                  "%", 1))
     if rec["cross_slope_pct"] is not None and rec["cross_slope_pct"] > v("walk_cross_slope_max_pct"):
         issues.append(breach_text("cross slope", rec["cross_slope_pct"], ">", v("walk_cross_slope_max_pct"), "%", 1))
     return issues
@@ -347,6 +483,13 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     -------
     list of dict: ``geometry`` (Polygon) and schema.LAYERS['sidewalks'] fields, plus
     ``narrowest_xy`` (where the clear width is smallest).
+
+    The steps: the walk level on a raster of the sidewalk points, carried across what was
+    not seen (:func:`_walk_level`); what else was seen there, by its height above that
+    level: the surface with its scan shadows bridged, the obstacles standing on it and the
+    edges a width may end against (:func:`_walk_rasters`); one part of the surface per
+    level (``geometry.grid_levels``); each part measured and judged
+    (:func:`_measure_sidewalk`).
     """
     walk = cls == C.SIDEWALK
     if walk.sum() < 20:
@@ -354,22 +497,94 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     grid = Grid(xyz[walk, :2], cell_m, pad=int(np.ceil(gap_m / cell_m)) + 2)
     occ = grid.occupancy(xyz[walk, :2])
     surface = fill_gaps(occ, gap_m / cell_m)
-    # the walk level everywhere: where none was seen, a Gaussian-weighted mean of the seen
-    # levels around (the nearest seen cell's level alone would make a step halfway across
-    # a shadow on a sloping street, and cut the sidewalk there), but the nearest level
-    # where the mean strays a level step from it (across a terrace's edge, which stays a step)
+    level = _walk_level(grid, xyz, walk, shadow_m / cell_m, level_step_m)
+    ras = _walk_rasters(grid, cell_m, xyz, cls, walk, surface, level, gap_m, shadow_m, obstacle_max_m,
+                        ground_band_m)
+    # one sidewalk per level: a terrace above the sidewalk is its own, even where they touch
+    lab, n = grid_levels(level, level_step_m, mask=ras.surface)
+    lab += 1  # parts are numbered from 1, 0 outside
+    # a level smaller than a sidewalk (a few cells of a tree pit's grate) is no other level
+    ras.levels = np.r_[False, np.bincount(lab.ravel(), minlength=n + 1)[1:] * cell_m ** 2 >= min_area_m2][lab]
+    walk_pts = np.flatnonzero(walk)
+    walk_ij = grid.index(xyz[walk_pts, :2])
+    out = []
+    for part, _ in parts(lab, n, cell_m, min_area_m2):
+        members = walk_pts[part[walk_ij[:, 0], walk_ij[:, 1]]]
+        if len(members) < 20:  # a part of bridged shadow only: nothing measured there
+            continue
+        rec = _measure_sidewalk(part, xyz[members], ras, standard, gap_m, hole_max_m2)
+        if rec is not None:
+            out.append(rec)
+    return out
+
+
+def _walk_level(grid, xyz, walk, sigma_cells, level_step_m):
+    """The walk level (H, W) everywhere on *grid*: the median height of the sidewalk points
+    (*walk*, (N,) bool, of *xyz* (N, 3)) where there are some.
+
+    Where none was seen, a Gaussian-weighted mean (*sigma_cells*) of the seen levels
+    around: the nearest seen cell's level alone would make a step halfway across a shadow
+    on a sloping street, and cut the sidewalk there. But the nearest level where the mean
+    strays more than *level_step_m* from it (across a terrace's edge, which stays a step).
+    """
     level = grid.median(xyz[walk, :2], xyz[walk, 2])
     known = np.isfinite(level)
     _, (ni, nj) = ndimage.distance_transform_edt(~known, return_indices=True)
     nearest = level[ni, nj]
-    sigma = shadow_m / cell_m
-    weight = gaussian_filter(known.astype(np.float64), sigma)
-    mean = gaussian_filter(np.where(known, level, 0.0), sigma) / np.maximum(weight, 1e-12)
+    weight = gaussian_filter(known.astype(np.float64), sigma_cells)
+    mean = gaussian_filter(np.where(known, level, 0.0), sigma_cells) / np.maximum(weight, 1e-12)
     smooth = ~known & (weight > 1e-6) & (np.abs(mean - nearest) <= level_step_m)
-    level = np.where(smooth, mean, nearest)
-    # what else was seen, by its height above the walk level: standing on the ground
-    # (walls, kerbs, trunks, posts, the road) bounds the walk and makes the ground there
-    # observed; what shows only higher up (a tree crown, an awning) does neither
+    return np.where(smooth, mean, nearest)
+
+
+@dataclasses.dataclass
+class _WalkRasters:
+    """The rasters (H, W) bool a sidewalk is measured on (:func:`extract_sidewalks`).
+
+    Attributes
+    ----------
+    grid : Grid
+    cell_m : float
+    surface : walkable cells: the sidewalk's, with its sampling gaps and scan shadows bridged
+    seen_walk : the sidewalk's cells with their sampling gaps, not the shadows
+    shadow : the scan shadows bridged as walkable
+    observed : cells where something was seen on the ground (the walk or other things)
+    obstacle : other things standing on the surface, 0.05 m to the headroom above it
+    clear : the surface without the obstacles
+    seen_other : things seen standing on the ground beside the surface
+    standing : of those, the other class (walls, benches, posts)
+    classed : the ground of the other classes (road, curb, stairs, ramps)
+    ramp_cells : ramps
+    flat_other : flat ground of another class (a tree pit, a grate)
+    curb_cells : curbs
+    levels : cells of a level as large as a sidewalk (set once the levels are known)
+    """
+
+    grid: Grid
+    cell_m: float
+    surface: np.ndarray
+    seen_walk: np.ndarray
+    shadow: np.ndarray
+    observed: np.ndarray
+    obstacle: np.ndarray
+    clear: np.ndarray
+    seen_other: np.ndarray
+    standing: np.ndarray
+    classed: np.ndarray
+    ramp_cells: np.ndarray
+    flat_other: np.ndarray
+    curb_cells: np.ndarray
+    levels: np.ndarray = None
+
+
+def _walk_rasters(grid, cell_m, xyz, cls, walk, surface, level, gap_m, shadow_m, obstacle_max_m, ground_band_m):
+    """What was seen around the sidewalk's *surface* (H, W) bool, by its height above the
+    walk *level* (H, W): a :class:`_WalkRasters` (parameters: see :func:`extract_sidewalks`).
+
+    Standing on the ground (walls, kerbs, trunks, posts, the road) bounds the walk and
+    makes the ground there observed; what shows only higher up (a tree crown, an awning)
+    does neither. *surface* gets the bridged shadows (in place).
+    """
     rest = np.flatnonzero(~walk)
     rij = grid.index(xyz[rest, :2])
     above = xyz[rest, 2] - level[rij[:, 0], rij[:, 1]]
@@ -383,19 +598,7 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     shadow = fill_gaps(surface | road_area, shadow_m / cell_m) & ~observed & ~road_area
     seen_walk = surface.copy()
     surface |= shadow
-    # obstacles standing on the surface: other points 0.05-2.2 m above the walk level
-    is_other = cls[rest] == C.OTHER
-    ij, hgt = rij[is_other], above[is_other]
-    inside = (ij[:, 0] > 0) & (ij[:, 1] > 0) & (ij[:, 0] < grid.shape[0] - 1) & (ij[:, 1] < grid.shape[1] - 1)
-    ij, hgt = ij[inside], hgt[inside]
-    on = surface[ij[:, 0], ij[:, 1]]
-    hgt = hgt[on]
-    stand = (hgt > 0.05) & (hgt < obstacle_max_m)
-    obstacle = np.zeros(grid.shape, bool)
-    obstacle[ij[on][stand, 0], ij[on][stand, 1]] = True
-    # close small gaps between an obstacle's cells (a bench's legs) without growing it:
-    # a wall along the edge must not take width
-    obstacle = fill_gaps(obstacle, 1.0) & surface
+    obstacle = _obstacles(grid, cls, rest, rij, above, surface, obstacle_max_m)
     clear = surface & ~obstacle
     # the edges a width may end against: seen, not walkable
     seen_other = other_seen & ~surface
@@ -411,76 +614,115 @@ def extract_sidewalks(xyz, cls, standard, cell_m=0.05, gap_m=0.25, shadow_m=1.5,
     top = np.full(grid.shape, -np.inf)
     np.maximum.at(top, (rij[:, 0], rij[:, 1]), above)
     flat_other = np.isfinite(top) & (top < 0.05) & ~road_area & ~surface
-    # one sidewalk per level: a terrace above the sidewalk is its own, even where they touch
-    lab, n = grid_levels(level, level_step_m, mask=surface)
-    lab += 1  # parts are numbered from 1, 0 outside
-    # a level smaller than a sidewalk (a few cells of a tree pit's grate) is no other level
-    levels = np.r_[False, np.bincount(lab.ravel(), minlength=n + 1)[1:] * cell_m ** 2 >= min_area_m2][lab]
-    walk_pts = np.flatnonzero(walk)
-    walk_ij = grid.index(xyz[walk_pts, :2])
-    out = []
-    for part, area in parts(lab, n, cell_m, min_area_m2):
-        members = walk_pts[part[walk_ij[:, 0], walk_ij[:, 1]]]
-        if len(members) < 20:  # a part of bridged shadow only: nothing measured there
-            continue
-        ii, jj = np.nonzero(part)
-        pts = np.column_stack([ii, jj]).astype(np.float64)
-        c = pts.mean(axis=0)
-        _, vec = np.linalg.eigh(np.cov((pts - c).T))
-        axis = vec[:, 1]
-        u = pts @ axis
-        length = (u.max() - u.min() + 1) * cell_m
-        # a width ends against something seen: not walkable, an obstacle, or another level
-        other_level = levels & ~part
-        # the walk runs to its curb: what lies between them, hidden behind or under a
-        # parked car, is walk (seen things there stay obstacles for the clear width)
-        to_curb = curb_side(part, curb_cells, axis, cell_m) & ~other_level & ~surface
-        # slivers of shadow left inside between the bridged shadows and that extension
+    return _WalkRasters(grid=grid, cell_m=cell_m, surface=surface, seen_walk=seen_walk, shadow=shadow,
+                        observed=observed, obstacle=obstacle, clear=clear, seen_other=seen_other,
+                        standing=standing, classed=classed, ramp_cells=ramp_cells, flat_other=flat_other,
+                        curb_cells=curb_cells)
+
+
+def _obstacles(grid, cls, rest, rij, above, surface, obstacle_max_m):
+    """Cells (H, W) bool of the obstacles standing on the *surface*: other-class points
+    0.05 m to *obstacle_max_m* above the walk level. *rest* (M,): the non-sidewalk points,
+    *rij* (M, 2) their cells and *above* (M,) their height over the level there."""
+    is_other = cls[rest] == C.OTHER
+    ij, hgt = rij[is_other], above[is_other]
+    inside = (ij[:, 0] > 0) & (ij[:, 1] > 0) & (ij[:, 0] < grid.shape[0] - 1) & (ij[:, 1] < grid.shape[1] - 1)
+    ij, hgt = ij[inside], hgt[inside]
+    on = surface[ij[:, 0], ij[:, 1]]
+    hgt = hgt[on]
+    stand = (hgt > 0.05) & (hgt < obstacle_max_m)
+    obstacle = np.zeros(grid.shape, bool)
+    obstacle[ij[on][stand, 0], ij[on][stand, 1]] = True
+    # close small gaps between an obstacle's cells (a bench's legs) without growing it:
+    # a wall along the edge must not take width
+    return fill_gaps(obstacle, 1.0) & surface
+
+
+def _measure_sidewalk(part, members_xyz, ras, standard, gap_m, hole_max_m2):
+    """The record of one sidewalk, *part* (H, W) bool of the surface on one level, judged
+    by *standard*; None when it has no outline. *members_xyz* (M, 3): its points.
+
+    Its main axis (:func:`_part_axis`); the walk carried on to its curb
+    (:func:`_walk_to_curb`); the clear width (:func:`min_clear_width`) and the surface's
+    own (:func:`_surface_width`); the slopes (:func:`_slopes`); the outline.
+    """
+    cell_m = ras.cell_m
+    axis, length = _part_axis(part, cell_m)
+    # a width ends against something seen: not walkable, an obstacle, or another level
+    other_level = ras.levels & ~part
+    to_curb, walk_area = _walk_to_curb(part, ras, axis, other_level)
+    hidden = to_curb & ~ras.observed
+    area = float(walk_area.sum()) * cell_m ** 2
+    width, where = min_clear_width((ras.clear & part) | hidden, cell_m, axis,
+                                   ras.seen_other | ras.obstacle | other_level,
+                                   observed=ras.seen_walk | hidden, edge_gap_m=gap_m)
+    surface_width = _surface_width(part, ras, axis, other_level, to_curb, gap_m, hole_max_m2)
+    # the surface holds the clear walk, so it is at least as wide; a narrower figure
+    # comes from a cross section the clear width did not trust (one ending in a shadow)
+    surface_width = max(surface_width, width)
+    stretches = []
+    running, cross = _slopes(members_xyz, axis, samples=stretches)
+    poly = polygonize(walk_area, ras.grid)
+    if poly is None:
+        return None
+    unobserved = 100.0 * float(((ras.shadow & part) | hidden).sum()) / max(1, walk_area.sum())
+    rec = {"geometry": poly, "footway": "sidewalk", "min_width_m": round(width, 3),
+           "unobserved_pct": round(unobserved, 1),
+           "surface_min_width_m": round(surface_width, 3), "mean_width_m": round(area / length, 3),
+           "area_m2": round(float(area), 2), "length_m": round(float(length), 2),
+           "cross_slope_pct": None if cross is None else round(cross, 2),
+           "running_slope_pct": None if running is None else round(running, 2),
+           "narrowest_xy": ras.grid.origin + (np.asarray(where) + 0.5) * cell_m, "slope_stretches": stretches}
+    return judge_sidewalk(rec, standard, width)
+
+
+def _part_axis(part, cell_m):
+    """The main axis (2,) of the cells of *part* (H, W) bool in cell-index space, and its
+    length along it (m)."""
+    ii, jj = np.nonzero(part)
+    pts = np.column_stack([ii, jj]).astype(np.float64)
+    c = pts.mean(axis=0)
+    _, vec = np.linalg.eigh(np.cov((pts - c).T))
+    axis = vec[:, 1]
+    u = pts @ axis
+    return axis, (u.max() - u.min() + 1) * cell_m
+
+
+def _walk_to_curb(part, ras, axis, other_level):
+    """The cells between the walk *part* and its curb line (hidden behind or under a
+    parked car; seen things there stay obstacles for the clear width), with the slivers of
+    shadow left between them and the bridged shadows; and the walk with them. (H, W) bool
+    each."""
+    to_curb = curb_side(part, ras.curb_cells, axis, ras.cell_m) & ~other_level & ~ras.surface
+    walk_area = part | to_curb
+    gaps = fill_holes(walk_area) & ~walk_area & ~other_level
+    lab_g, n_g = ndimage.label(gaps)
+    if n_g:
+        seen_share = ndimage.mean(ras.observed, lab_g, np.arange(1, n_g + 1))
+        to_curb |= np.r_[False, seen_share < 0.1][lab_g]
         walk_area = part | to_curb
-        gaps = fill_holes(walk_area) & ~walk_area & ~other_level
-        lab_g, n_g = ndimage.label(gaps)
-        if n_g:
-            seen_share = ndimage.mean(observed, lab_g, np.arange(1, n_g + 1))
-            to_curb |= np.r_[False, seen_share < 0.1][lab_g]
-            walk_area = part | to_curb
-        hidden = to_curb & ~observed
-        area = float(walk_area.sum()) * cell_m ** 2
-        width, where = min_clear_width((clear & part) | hidden, cell_m, axis, seen_other | obstacle | other_level,
-                                       observed=seen_walk | hidden, edge_gap_m=gap_m)
-        # the surface's own width ignores what stands on it: its holes up to hole_max_m2,
-        # and flat ground of another class at its edge (a tree pit or a grate against the
-        # curb, the trunk in it a hole then); not a building or another level
-        flat_here = flat_other & ndimage.binary_dilation(part, iterations=2)
-        # the last scan row stops short of a wall (or of a bench by it) by up to a row's
-        # spacing: the walk runs on to it
-        to_wall = _to_edges(part, standing, gap_m / cell_m) & ~surface & ~classed
-        base = part | flat_here | to_curb | to_wall
-        # (a bench by the wall is one once the walk runs on to the wall behind it)
-        holes = fill_holes(base) & ~base
-        lab_h, n_h = ndimage.label(holes)
-        if n_h:
-            idx = np.arange(1, n_h + 1)
-            small = ndimage.sum(holes, lab_h, idx) * cell_m ** 2 <= hole_max_m2
-            small &= ndimage.maximum(ndimage.binary_dilation(base), lab_h, idx) > 0  # this walk's
-            base = base | np.r_[False, small][lab_h]
-        whole = base & ~other_level
-        surface_width, _ = min_clear_width(whole, cell_m, axis, (seen_other & ~to_curb & ~ramp_cells) | other_level,
-                                           observed=seen_walk | (whole & ~part), edge_gap_m=gap_m)
-        # the surface holds the clear walk, so it is at least as wide; a narrower figure
-        # comes from a cross section the clear width did not trust (one ending in a shadow)
-        surface_width = max(surface_width, width)
-        stretches = []
-        running, cross = _slopes(xyz[members], axis, samples=stretches)
-        poly = polygonize(walk_area, grid)
-        if poly is None:
-            continue
-        rec = {"geometry": poly, "footway": "sidewalk", "min_width_m": round(width, 3),
-               "unobserved_pct": round(100.0 * float(((shadow & part) | hidden).sum()) / max(1, walk_area.sum()), 1),
-               "surface_min_width_m": round(surface_width, 3), "mean_width_m": round(area / length, 3),
-               "area_m2": round(float(area), 2), "length_m": round(float(length), 2),
-               "cross_slope_pct": None if cross is None else round(cross, 2),
-               "running_slope_pct": None if running is None else round(running, 2),
-               "narrowest_xy": grid.origin + (np.asarray(where) + 0.5) * cell_m, "slope_stretches": stretches}
-        judge_sidewalk(rec, standard, width)
-        out.append(rec)
-    return out
+    return to_curb, walk_area
+
+
+def _surface_width(part, ras, axis, other_level, to_curb, gap_m, hole_max_m2):
+    """The narrowest width (m) of the surface itself: what stands on it ignored (its holes
+    up to *hole_max_m2*, and flat ground of another class at its edge: a tree pit or a
+    grate against the curb, the trunk in it a hole then); not a building or another level."""
+    cell_m = ras.cell_m
+    flat_here = ras.flat_other & ndimage.binary_dilation(part, iterations=2)
+    # the last scan row stops short of a wall (or of a bench by it) by up to a row's
+    # spacing: the walk runs on to it
+    to_wall = _to_edges(part, ras.standing, gap_m / cell_m) & ~ras.surface & ~ras.classed
+    base = part | flat_here | to_curb | to_wall
+    # (a bench by the wall is one once the walk runs on to the wall behind it)
+    holes = fill_holes(base) & ~base
+    lab_h, n_h = ndimage.label(holes)
+    if n_h:
+        idx = np.arange(1, n_h + 1)
+        small = ndimage.sum(holes, lab_h, idx) * cell_m ** 2 <= hole_max_m2
+        small &= ndimage.maximum(ndimage.binary_dilation(base), lab_h, idx) > 0  # this walk's
+        base = base | np.r_[False, small][lab_h]
+    whole = base & ~other_level
+    surface_width, _ = min_clear_width(whole, cell_m, axis, (ras.seen_other & ~to_curb & ~ras.ramp_cells) | other_level,
+                                       observed=ras.seen_walk | (whole & ~part), edge_gap_m=gap_m)
+    return surface_width

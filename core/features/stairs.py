@@ -10,11 +10,12 @@ ground just in front of its lowest riser and behind its highest (:func:`_ground_
 Its riser faces are found from the plan normals of the riser points
 (:func:`_faces`: one direction for a straight flight, two for a turning stair). Between
 two consecutive levels stand as many risers as the faces show at distinct heights (a tread
-no scan line reached: :func:`_risers`); METHOD.md section 2: the step count is the number
-of risers. A tread's depth is the distance between the faces before and after it along
+no scan line reached: :func:`_risers`); docs/method.md section 2: the step count is the
+number of risers. A tread's depth is the distance between the faces before and after it along
 their common normal; faces that turn bound a landing, not a long tread (:func:`_depths`).
 The width is the longest riser face or tread between two faces.
 """
+import dataclasses
 import math
 
 import numpy as np
@@ -408,7 +409,7 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
     Parameters
     ----------
     xyz : ndarray (N, 3), local coordinates (m)
-    cls : ndarray (N,), METHOD.md section 2 codes
+    cls : ndarray (N,), class codes of docs/method.md section 2
     standard : Standard
     link_m : float
         Tread and riser points closer than this belong to one staircase (m).
@@ -427,6 +428,10 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
         centroid ``xy`` too)
     steps : list of dict (``geometry`` and schema.LAYERS['steps'] fields; ``stair_index``
         is the position of its stair in *stairs*)
+
+    The steps: the staircases are the connected sets of tread and riser points; each is
+    measured (:func:`_measure_stair`: its levels, ascent, faces, risers and treads), then
+    given its record (:func:`_stair_record`) and one per tread (:func:`_tread_records`).
     """
     sel = np.flatnonzero(np.isin(cls, (C.TREAD, C.RISER)))
     if len(sel) < 10:
@@ -440,124 +445,242 @@ def extract_stairs(xyz, cls, standard, link_m=0.35, level_gap_m=0.04, cell_m=0.1
     gtree = cKDTree(xyz[gidx, :2]) if len(gidx) else None
     stairs, steps = [], []
     for k in np.unique(comp):
-        members = sel[comp == k]
-        is_tread = cls[members] == C.TREAD
-        if len(members) < 15 or is_tread.sum() < 5 or (~is_tread).sum() < 3:
+        stair = _measure_stair(sel[comp == k], xyz, cls, gidx, gtree, level_gap_m, face_gap_m)
+        rec = None if stair is None else _stair_record(stair, standard, cell_m)
+        if rec is None:
             continue
-        pts = xyz[members]
-        # the measurement trusts the surface a point lies on over its class: a patch of a
-        # riser classified as tread would be a level of its own, halfway up a step
-        kind = _surface_kind(pts)
-        is_tread = np.where(kind == 1, True, np.where(kind == -1, False, is_tread))
-        if is_tread.sum() < 5 or (~is_tread).sum() < 3:
-            continue
-        levels = list(_clusters(pts[is_tread, 2], level_gap_m, max(3, int(0.03 * is_tread.sum()))))
-        if not levels:
-            continue
-        levels, is_tread = _rows_to_risers(pts, is_tread, levels)
-        if not levels or is_tread.sum() < 5 or (~is_tread).sum() < 3:
-            continue
-        r_pts, t_pts = pts[~is_tread], pts[is_tread]
-        lv = np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
-        # ascent: from the lowest level's treads to the highest's; else across the risers
-        a_xy = t_pts[lv == len(levels) - 1, :2].mean(axis=0) - t_pts[lv == 0, :2].mean(axis=0)
-        if np.linalg.norm(a_xy) < 0.05:
-            normal, _ = _direction(r_pts[:, :2])
-            if normal is None:
-                continue
-            # toward where the riser points are higher
-            a_xy = normal * (1 if np.corrcoef(r_pts[:, :2] @ normal, r_pts[:, 2])[0, 1] >= 0 else -1)
-        ascent = a_xy / np.linalg.norm(a_xy)
-        # the risers' common normal is the more precise ascent of a straight flight (their
-        # points spread along the faces); it is taken when it agrees with the coarse one
-        normal, _ = _direction(r_pts[:, :2]) if len(r_pts) >= 10 else (None, None)
-        if normal is not None and abs(normal @ ascent) > math.cos(math.radians(35)):
-            ascent = normal if normal @ ascent > 0 else -normal
-        faces = _faces(r_pts, t_pts, ascent, face_gap_m)
-        # a tread level lies at a face's top or foot, never halfway up it: a "level" inside
-        # a face is riser points taken for tread (the top row of a riser seen from below)
-        inside = [lz for lz in levels if _inside_face(lz, faces)]
-        if inside and len(inside) < len(levels):
-            levels = [lz for lz in levels if lz not in inside]
-            lv = np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
-        bottom, top = _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_gap_m)
-        all_levels = ([bottom] if bottom is not None else []) + levels + ([top] if top is not None else [])
-        if len(all_levels) < 2 and len(r_pts) < 3:
-            continue
-        risers = _risers(all_levels, faces, group_gap_m=level_gap_m + 0.01)
-        if not risers:
-            continue
-        riser_h = np.array([r["height"] for r in risers])
-        depths, landing = _depths(risers, r_pts)
-        flight_depths = [d for d, la in zip(depths, landing) if d is not None and not la]
-        if not flight_depths:
-            # no two parallel faces: the treads' own extent along the ascent
-            for li in range(len(levels)):
-                u = t_pts[lv == li, :2] @ ascent
-                if len(u) >= 5 and np.ptp(u) < 0.8:
-                    flight_depths.append(float(np.percentile(u, 98) - np.percentile(u, 2)))
-        # the ascent reported: the lowest seen face's normal
-        if faces:
-            ascent = next(r["face"] for r in risers if r["face"] is not None)["normal"]
-        # width: the longest riser face (faces are often seen in part only, behind
-        # handrails or parked cars), at most the extent of all the stair's points across
-        perp = np.array([-ascent[1], ascent[0]])
-        v = pts[:, :2] @ perp
-        extent = (np.percentile(v, 98) - np.percentile(v, 2)) / 0.96
-        lengths = [f["length"] for f in faces if f["n"] >= 5]
-        if faces:
-            # the treads between the lowest and the highest face, as long as the faces
-            # (a face's ends are often hidden, a tread's seen from above)
-            zf = [f["z_mid"] for f in faces]
-            for li, zl in enumerate(levels):
-                if min(zf) < zl < max(zf):
-                    q = t_pts[(lv == li) & (np.abs(t_pts[:, 2] - zl) < 0.03), :2] @ perp
-                    if len(q) >= 20:
-                        lengths.append(float(np.percentile(q, 98) - np.percentile(q, 2)) / 0.96)
-        widths = [min(max(lengths), extent)] if lengths else [extent]
-        cuts = [k + 1 for k, la in enumerate(landing) if la]
-        flights = [len(f) for f in np.split(np.arange(len(risers)), [c for c in cuts if c < len(risers)]) if len(f)]
-        flights = flights or [len(risers)]
-        grid = Grid(pts[:, :2], cell_m)
-        poly = polygonize(fill_gaps(grid.occupancy(pts[:, :2]), 2), grid)
-        if poly is None:
-            continue
-        az = math.degrees(math.atan2(ascent[0], ascent[1])) % 360.0
-        rec = {
-            "geometry": poly, "highway": "steps", "step_count": int(len(risers)),
-            "riser_height_m": round(float(np.mean(riser_h)), 4), "riser_min_m": round(float(riser_h.min()), 4),
-            "riser_max_m": round(float(riser_h.max()), 4),
-            "tread_depth_m": round(float(np.mean(flight_depths)), 4) if flight_depths else None,
-            "tread_min_m": round(float(np.min(flight_depths)), 4) if flight_depths else None,
-            "tread_max_m": round(float(np.max(flight_depths)), 4) if flight_depths else None,
-            "width_m": round(float(np.median(widths)), 3), "total_rise_m": round(float(riser_h.sum()), 4),
-            "ascent_azimuth_deg": round(az, 1) % 360.0, "incline": "up", "ramp_nearby": 0, "compliant": 1, "issues": "",
-            "point_count": int(len(members)), "max_flight_steps": int(max(flights)),
-            "xy": pts[:, :2].mean(axis=0), "riser_heights_m": [round(float(r), 4) for r in riser_h],
-            "tread_depths_m": [None if d is None else round(d, 4) for d in depths],
-        }
-        failures = stair_failures(rec, standard)
-        rec["issues"] = "; ".join(f[0] for f in failures)
-        rec["compliant"] = int(not failures)
-        rec["failures"] = failures
         stairs.append(rec)
-        tops = [r["top"] for r in risers]
-        for li, zl in enumerate(levels):
-            m = lv == li
-            tp = t_pts[m & (np.abs(t_pts[:, 2] - zl) < 0.05)]
-            if len(tp) < 3:
-                continue
-            sg = Grid(tp[:, :2], cell_m)
-            sp = polygonize(fill_gaps(sg.occupancy(tp[:, :2]), 1.5), sg)
-            if sp is None:
-                continue
-            below = tops.index(zl) if zl in tops else None  # the riser this tread tops
-            height = risers[below]["height"] if below is not None else None
-            depth = depths[below] if below is not None and below < len(depths) else None
-            is_landing = ((below is not None and below < len(landing) and landing[below])
-                          or (depth is None and li == len(levels) - 1))
-            steps.append({"geometry": sp, "stair_index": len(stairs) - 1, "step_index": li + 1,
-                          "height_m": None if height is None else round(float(height), 4),
-                          "depth_m": None if depth is None else round(depth, 4),
-                          "level_z_m": round(float(zl), 3), "landing": int(is_landing)})
+        steps.extend(_tread_records(stair, len(stairs) - 1, cell_m))
     return stairs, steps
+
+
+@dataclasses.dataclass
+class _Stair:
+    """One staircase as measured (:func:`_measure_stair`).
+
+    Attributes
+    ----------
+    members : ndarray (M,) int
+        Its points (rows of the cloud).
+    pts : ndarray (M, 3)
+    t_pts : ndarray (T, 3)
+        Its tread points (by the surface they lie on, not only their class).
+    levels : list of float
+        The tread levels seen, bottom to top (m).
+    lv : ndarray (T,) int
+        The level of each tread point.
+    faces : list of dict
+        The riser faces (:func:`_faces`).
+    risers : list of dict
+        The risers, bottom to top (:func:`_risers`).
+    depths : list of float or None
+        Each tread's depth (len(risers) - 1; :func:`_depths`).
+    landing : list of bool
+        Whether each of those treads is a landing.
+    flight_depths : list of float
+        The depths of the treads of its flights.
+    ascent : ndarray (2,)
+        The direction of ascent reported: the lowest seen face's normal.
+    """
+
+    members: np.ndarray
+    pts: np.ndarray
+    t_pts: np.ndarray
+    levels: list
+    lv: np.ndarray
+    faces: list
+    risers: list
+    depths: list
+    landing: list
+    flight_depths: list
+    ascent: np.ndarray
+
+
+def _nearest_level(t_pts, levels):
+    """Index of the level nearest each tread point of *t_pts* (T, 3): (T,) int."""
+    return np.argmin(np.abs(t_pts[:, 2, None] - np.array(levels)[None, :]), axis=1)
+
+
+def _measure_stair(members, xyz, cls, gidx, gtree, level_gap_m, face_gap_m):
+    """Measure the staircase of the points *members* (M,): a :class:`_Stair`, or None
+    when they make no staircase.
+
+    Its tread levels (:func:`_tread_levels`); its ascent (:func:`_coarse_ascent`); its
+    riser faces (:func:`_faces`), without the levels halfway up one; the ground beside it
+    (:func:`_ground_beside`, *gidx* (G,) the walkable points and *gtree* their tree); the
+    risers between the levels (:func:`_risers`) and the treads' depths (:func:`_depths`).
+    """
+    is_tread = cls[members] == C.TREAD
+    if len(members) < 15 or is_tread.sum() < 5 or (~is_tread).sum() < 3:
+        return None
+    pts = xyz[members]
+    found = _tread_levels(pts, is_tread, level_gap_m)
+    if found is None:
+        return None
+    levels, is_tread = found
+    r_pts, t_pts = pts[~is_tread], pts[is_tread]
+    lv = _nearest_level(t_pts, levels)
+    ascent = _coarse_ascent(t_pts, r_pts, lv, len(levels))
+    if ascent is None:
+        return None
+    faces = _faces(r_pts, t_pts, ascent, face_gap_m)
+    # a tread level lies at a face's top or foot, never halfway up it: a "level" inside
+    # a face is riser points taken for tread (the top row of a riser seen from below)
+    inside = [lz for lz in levels if _inside_face(lz, faces)]
+    if inside and len(inside) < len(levels):
+        levels = [lz for lz in levels if lz not in inside]
+        lv = _nearest_level(t_pts, levels)
+    bottom, top = _ground_beside(pts, is_tread, levels, faces, r_pts, xyz, gidx, gtree, level_gap_m)
+    all_levels = ([bottom] if bottom is not None else []) + levels + ([top] if top is not None else [])
+    if len(all_levels) < 2 and len(r_pts) < 3:
+        return None
+    risers = _risers(all_levels, faces, group_gap_m=level_gap_m + 0.01)
+    if not risers:
+        return None
+    depths, landing = _depths(risers, r_pts)
+    flight_depths = _flight_depths(depths, landing, t_pts, lv, len(levels), ascent)
+    # the ascent reported: the lowest seen face's normal
+    if faces:
+        ascent = next(r["face"] for r in risers if r["face"] is not None)["normal"]
+    return _Stair(members=members, pts=pts, t_pts=t_pts, levels=levels, lv=lv, faces=faces, risers=risers,
+                  depths=depths, landing=landing, flight_depths=flight_depths, ascent=ascent)
+
+
+def _tread_levels(pts, is_tread, level_gap_m):
+    """The tread levels (list of float, m) of a staircase's points *pts* (M, 3) and which
+    points are tread ((M,) bool), or None when too few of either are left.
+
+    The measurement trusts the surface a point lies on over its class
+    (:func:`_surface_kind`): a patch of a riser classified as tread would be a level of its
+    own, halfway up a step. The levels are the clusters of tread heights
+    (:func:`_clusters`), without the rows of a riser seen as tread (:func:`_rows_to_risers`).
+    """
+    kind = _surface_kind(pts)
+    is_tread = np.where(kind == 1, True, np.where(kind == -1, False, is_tread))
+    if is_tread.sum() < 5 or (~is_tread).sum() < 3:
+        return None
+    levels = list(_clusters(pts[is_tread, 2], level_gap_m, max(3, int(0.03 * is_tread.sum()))))
+    if not levels:
+        return None
+    levels, is_tread = _rows_to_risers(pts, is_tread, levels)
+    if not levels or is_tread.sum() < 5 or (~is_tread).sum() < 3:
+        return None
+    return levels, is_tread
+
+
+def _coarse_ascent(t_pts, r_pts, lv, n_levels):
+    """The unit direction of ascent (2,) of a staircase, or None: from the lowest level's
+    treads (*lv* (T,) the level of each of *t_pts*) to the highest's, else across the
+    riser points *r_pts* toward where they are higher; the risers' common normal when it
+    agrees (the more precise ascent of a straight flight: their points spread along the
+    faces)."""
+    a_xy = t_pts[lv == n_levels - 1, :2].mean(axis=0) - t_pts[lv == 0, :2].mean(axis=0)
+    if np.linalg.norm(a_xy) < 0.05:
+        normal, _ = _direction(r_pts[:, :2])
+        if normal is None:
+            return None
+        # toward where the riser points are higher
+        a_xy = normal * (1 if np.corrcoef(r_pts[:, :2] @ normal, r_pts[:, 2])[0, 1] >= 0 else -1)
+    ascent = a_xy / np.linalg.norm(a_xy)
+    normal, _ = _direction(r_pts[:, :2]) if len(r_pts) >= 10 else (None, None)
+    if normal is not None and abs(normal @ ascent) > math.cos(math.radians(35)):
+        ascent = normal if normal @ ascent > 0 else -normal
+    return ascent
+
+
+def _flight_depths(depths, landing, t_pts, lv, n_levels, ascent):
+    """The depths (list of float, m) of the treads of a staircase's flights (not its
+    landings); with no two parallel faces, the treads' own extent along *ascent*."""
+    flight_depths = [d for d, la in zip(depths, landing) if d is not None and not la]
+    if not flight_depths:
+        # no two parallel faces: the treads' own extent along the ascent
+        for li in range(n_levels):
+            u = t_pts[lv == li, :2] @ ascent
+            if len(u) >= 5 and np.ptp(u) < 0.8:
+                flight_depths.append(float(np.percentile(u, 98) - np.percentile(u, 2)))
+    return flight_depths
+
+
+def _stair_widths(st):
+    """The widths (list of float, m) a staircase's width is the median of: the longest
+    riser face (faces are often seen in part only, behind handrails or parked cars), at
+    most the extent of all its points across the ascent."""
+    perp = np.array([-st.ascent[1], st.ascent[0]])
+    v = st.pts[:, :2] @ perp
+    extent = (np.percentile(v, 98) - np.percentile(v, 2)) / 0.96
+    lengths = [f["length"] for f in st.faces if f["n"] >= 5]
+    if st.faces:
+        # the treads between the lowest and the highest face, as long as the faces
+        # (a face's ends are often hidden, a tread's seen from above)
+        zf = [f["z_mid"] for f in st.faces]
+        for li, zl in enumerate(st.levels):
+            if min(zf) < zl < max(zf):
+                q = st.t_pts[(st.lv == li) & (np.abs(st.t_pts[:, 2] - zl) < 0.03), :2] @ perp
+                if len(q) >= 20:
+                    lengths.append(float(np.percentile(q, 98) - np.percentile(q, 2)) / 0.96)
+    return [min(max(lengths), extent)] if lengths else [extent]
+
+
+def _flights(risers, landing):
+    """The number of risers of each flight (list of int): the landings cut them."""
+    cuts = [k + 1 for k, la in enumerate(landing) if la]
+    flights = [len(f) for f in np.split(np.arange(len(risers)), [c for c in cuts if c < len(risers)]) if len(f)]
+    return flights or [len(risers)]
+
+
+def _stair_record(st, standard, cell_m):
+    """The stairs record of a measured staircase *st* (:class:`_Stair`), judged by
+    *standard*; None when it has no outline."""
+    riser_h = np.array([r["height"] for r in st.risers])
+    flight_depths = st.flight_depths
+    widths = _stair_widths(st)
+    flights = _flights(st.risers, st.landing)
+    grid = Grid(st.pts[:, :2], cell_m)
+    poly = polygonize(fill_gaps(grid.occupancy(st.pts[:, :2]), 2), grid)
+    if poly is None:
+        return None
+    az = math.degrees(math.atan2(st.ascent[0], st.ascent[1])) % 360.0
+    rec = {
+        "geometry": poly, "highway": "steps", "step_count": int(len(st.risers)),
+        "riser_height_m": round(float(np.mean(riser_h)), 4), "riser_min_m": round(float(riser_h.min()), 4),
+        "riser_max_m": round(float(riser_h.max()), 4),
+        "tread_depth_m": round(float(np.mean(flight_depths)), 4) if flight_depths else None,
+        "tread_min_m": round(float(np.min(flight_depths)), 4) if flight_depths else None,
+        "tread_max_m": round(float(np.max(flight_depths)), 4) if flight_depths else None,
+        "width_m": round(float(np.median(widths)), 3), "total_rise_m": round(float(riser_h.sum()), 4),
+        "ascent_azimuth_deg": round(az, 1) % 360.0, "incline": "up", "ramp_nearby": 0, "compliant": 1, "issues": "",
+        "point_count": int(len(st.members)), "max_flight_steps": int(max(flights)),
+        "xy": st.pts[:, :2].mean(axis=0), "riser_heights_m": [round(float(r), 4) for r in riser_h],
+        "tread_depths_m": [None if d is None else round(d, 4) for d in st.depths],
+    }
+    failures = stair_failures(rec, standard)
+    rec["issues"] = "; ".join(f[0] for f in failures)
+    rec["compliant"] = int(not failures)
+    rec["failures"] = failures
+    return rec
+
+
+def _tread_records(st, stair_index, cell_m):
+    """The steps records of a measured staircase *st*, one per tread level with an
+    outline; *stair_index*: its stair's position in the stairs layer."""
+    steps = []
+    tops = [r["top"] for r in st.risers]
+    for li, zl in enumerate(st.levels):
+        m = st.lv == li
+        tp = st.t_pts[m & (np.abs(st.t_pts[:, 2] - zl) < 0.05)]
+        if len(tp) < 3:
+            continue
+        sg = Grid(tp[:, :2], cell_m)
+        sp = polygonize(fill_gaps(sg.occupancy(tp[:, :2]), 1.5), sg)
+        if sp is None:
+            continue
+        below = tops.index(zl) if zl in tops else None  # the riser this tread tops
+        height = st.risers[below]["height"] if below is not None else None
+        depth = st.depths[below] if below is not None and below < len(st.depths) else None
+        is_landing = ((below is not None and below < len(st.landing) and st.landing[below])
+                      or (depth is None and li == len(st.levels) - 1))
+        steps.append({"geometry": sp, "stair_index": stair_index, "step_index": li + 1,
+                      "height_m": None if height is None else round(float(height), 4),
+                      "depth_m": None if depth is None else round(depth, 4),
+                      "level_z_m": round(float(zl), 3), "landing": int(is_landing)})
+    return steps
