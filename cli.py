@@ -192,14 +192,14 @@ def _cmd_route(args):
                             max_slope_pct=args.max_slope_pct, steps_allowed=args.steps_allowed)
     layers, crs_wkt = read_gpkg(args.layers)
     out = accessible_route(layers, start, end, profile, cell_m=args.cell_m)
-    write_layers(args.output, out, crs_wkt, schema=ROUTE_LAYERS)
-    res = out["result"]
-    if res["found"]:
-        print(f"Route for {profile.name}: {res['length_m']:.1f} m")
+    write_layers(args.output, out.layers, crs_wkt, schema=ROUTE_LAYERS)
+    res = out.result
+    if res.found:
+        print(f"Route for {profile.name}: {res.length_m:.1f} m")
     else:
-        print(res["message"] or "no route")
-    print(f"{len(out['unreachable'])} places unreachable from the street -> {os.path.abspath(args.output)}")
-    return 0 if res["found"] else 1
+        print(res.message or "no route")
+    print(f"{len(out.layers['unreachable'])} places unreachable from the street -> {os.path.abspath(args.output)}")
+    return 0 if res.found else 1
 
 
 def _cmd_tile(args):

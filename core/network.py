@@ -18,7 +18,7 @@ cell of ``cell_m`` (default 0.5 m) whose centre lies on a surface; an edge joins
 - ``length_m``, and the source features of its cells (layer and fid).
 
 :func:`route` finds the shortest route a :class:`Profile` allows between two points, or
-says which edges block it; :func:`unreachable` outlines the places that cannot be reached
+says which edges block it (a :class:`RouteResult`); :func:`unreachable` outlines the places that cannot be reached
 from the street (the road) with a profile.
 
 Complexity: O(C) nodes and edges for C cells (C = walkable area / cell_m²); a route is a
@@ -36,7 +36,8 @@ from scipy.spatial import cKDTree
 from .errors import InputError
 from .features.raster import Grid, polygonize, rasterize
 
-__all__ = ["Profile", "PedestrianNetwork", "build_network", "route", "unreachable", "BLOCK_REASONS"]
+__all__ = ["Profile", "PedestrianNetwork", "RouteResult", "AccessibleRoute", "build_network", "route", "unreachable",
+           "accessible_route", "ROUTE_LAYERS", "BLOCK_REASONS"]
 
 #: surface layers of the network; a cell on several takes the first
 SURFACES = ("stairs", "ramps", "sidewalks", "roads")
@@ -168,6 +169,12 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
     Returns
     -------
     PedestrianNetwork
+
+    The steps: the features of the :data:`SURFACES` burnt onto the node grid, the first
+    layer winning (:func:`_on_cells`); each cell's clearance, on a finer raster
+    (:func:`_clearance`); the edges between 8-neighbour walkable cells
+    (:func:`_neighbour_pairs`) with their length, width, slope and steps, and the highest
+    curb each crosses (:func:`_kerbs_crossed`); the graph of them (:func:`_graph`).
     """
     if cell_m <= 0 or clearance_cell_m <= 0:
         raise ValueError("cell_m and clearance_cell_m must be > 0")
@@ -183,24 +190,11 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
     geoms = [rec["geometry"] for _, _, rec in feats]
     layer_code = np.array([SURFACES.index(layer) for layer, _, _ in feats], dtype=np.int16)
     road_code = SURFACES.index("roads")
-
-    def on_cells(g):
-        """Feature index and surface code of every cell of grid *g* (-1: none); the first
-        of SURFACES wins (it is burnt last)."""
-        burnt = rasterize(geoms[::-1], g)
-        feature_ = np.where(burnt >= 0, len(feats) - 1 - burnt, -1).astype(np.int32)
-        return feature_, np.where(feature_ >= 0, layer_code[np.clip(feature_, 0, None)], -1).astype(np.int16)
-
-    feature, surface = on_cells(grid)
+    feature, surface = _on_cells(geoms, layer_code, grid)
     ii, jj = np.meshgrid(np.arange(grid.shape[0]), np.arange(grid.shape[1]), indexing="ij")
     centres = grid.centres(ii.ravel(), jj.ravel())
-    # clearance: distance to the nearest ground of another kind, on a finer raster, in metres
-    _, fine_surface = on_cells(fine)
-    clear_ped = ndimage.distance_transform_edt((fine_surface >= 0) & (fine_surface != road_code)) * clearance_cell_m
-    clear_road = ndimage.distance_transform_edt(fine_surface >= 0) * clearance_cell_m
-    fidx = fine.index(centres)
-    is_road = surface.ravel() == road_code
-    clearance = np.where(is_road, clear_road[fidx[:, 0], fidx[:, 1]], clear_ped[fidx[:, 0], fidx[:, 1]])
+    _, fine_surface = _on_cells(geoms, layer_code, fine)
+    clearance = _clearance(fine, fine_surface, centres, surface.ravel() == road_code, road_code, clearance_cell_m)
 
     slope = np.zeros(len(feats))
     steps = np.zeros(len(feats), dtype=np.int64)
@@ -210,8 +204,50 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
     # edges between 8-neighbour walkable cells
     flat_surface = surface.ravel()
     walk = flat_surface >= 0
+    a, b = _neighbour_pairs(walk, ii, jj, grid.shape)
+    length = np.linalg.norm(centres[a] - centres[b], axis=1)
+    width = 2.0 * np.maximum(clearance[a], clearance[b])
+    fa, fb = feature.ravel()[a], feature.ravel()[b]
+    edge_slope = np.maximum(slope[fa], slope[fb])
+    edge_steps = np.maximum(steps[fa], steps[fb])
+    kerb, crossed = _kerbs_crossed(layers.get("curbs", []), centres, a, b)
+    transition = (flat_surface[a] == road_code) != (flat_surface[b] == road_code)
+    unmeasured = transition & ~crossed
+
+    node_ids = np.flatnonzero(walk)
+    fids = [rec.get("fid", index + 1) for _, index, rec in feats]
+    kerb_values = [None if u else k for u, k in zip(unmeasured.tolist(), np.round(kerb, 3).tolist())]
+    graph = _graph(node_ids, centres, flat_surface, [fids[f] for f in feature.ravel()[node_ids].tolist()],
+                   zip(a.tolist(), b.tolist(), length.tolist(), np.round(width, 3).tolist(), edge_slope.tolist(),
+                       edge_steps.tolist(), kerb_values))
+    return PedestrianNetwork(graph=graph, grid=grid, xy=centres[node_ids], nodes=node_ids)
+
+
+def _on_cells(geoms, layer_code, g):
+    """Feature index and surface code of every cell of grid *g* ((nx, ny) int32 and
+    int16; -1: none) of the geometries *geoms* with layer codes *layer_code* (F,); the
+    first of :data:`SURFACES` wins (it is burnt last)."""
+    burnt = rasterize(geoms[::-1], g)
+    feature = np.where(burnt >= 0, len(geoms) - 1 - burnt, -1).astype(np.int32)
+    return feature, np.where(feature >= 0, layer_code[np.clip(feature, 0, None)], -1).astype(np.int16)
+
+
+def _clearance(fine, fine_surface, centres, is_road, road_code, clearance_cell_m):
+    """Each node cell's clearance (C,) in metres: the distance from its centre (*centres*
+    (C, 2)) to the nearest ground of another kind, on the finer grid *fine* with its
+    surface codes *fine_surface*. Pedestrian surfaces end at the road and at whatever is
+    not walkable; the road (*is_road* (C,)) ends at whatever is not walkable."""
+    clear_ped = ndimage.distance_transform_edt((fine_surface >= 0) & (fine_surface != road_code)) * clearance_cell_m
+    clear_road = ndimage.distance_transform_edt(fine_surface >= 0) * clearance_cell_m
+    fidx = fine.index(centres)
+    return np.where(is_road, clear_road[fidx[:, 0], fidx[:, 1]], clear_ped[fidx[:, 0], fidx[:, 1]])
+
+
+def _neighbour_pairs(walk, ii, jj, shape):
+    """The pairs of 8-neighbour cells (flat indices a, b (E,)) that are both *walk* (C,),
+    each undirected pair once; *ii*, *jj*: the cells' indices on the grid of *shape*."""
     a_list, b_list = [], []
-    ni, nj = grid.shape
+    ni, nj = shape
     for di, dj in _NEIGHBOURS:
         i0, i1 = max(0, -di), ni - max(0, di)
         j0, j1 = max(0, -dj), nj - max(0, dj)
@@ -220,17 +256,16 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
         keep = walk[a] & walk[b]
         a_list.append(a[keep])
         b_list.append(b[keep])
-    a = np.concatenate(a_list)
-    b = np.concatenate(b_list)
-    length = np.linalg.norm(centres[a] - centres[b], axis=1)
-    width = 2.0 * np.maximum(clearance[a], clearance[b])
-    fa, fb = feature.ravel()[a], feature.ravel()[b]
-    edge_slope = np.maximum(slope[fa], slope[fb])
-    edge_steps = np.maximum(steps[fa], steps[fb])
-    # curbs crossed: the highest curb stretch each edge's segment intersects
+    return np.concatenate(a_list), np.concatenate(b_list)
+
+
+def _kerbs_crossed(curbs, centres, a, b):
+    """The height of the highest curb stretch (of the records *curbs*) each edge's segment
+    between the cell centres *a* and *b* intersects (E,), 0 where none, and whether it
+    crosses any (E,) bool."""
     kerb = np.zeros(len(a))
     crossed = np.zeros(len(a), dtype=bool)
-    curbs = [r for r in layers.get("curbs", []) if r.get("geometry") is not None]
+    curbs = [r for r in curbs if r.get("geometry") is not None]
     if curbs and len(a):
         segments = shapely.linestrings(np.stack([centres[a], centres[b]], axis=1))
         tree = shapely.STRtree([r["geometry"] for r in curbs])
@@ -238,27 +273,54 @@ def build_network(layers, cell_m=0.5, clearance_cell_m=0.1):
         heights = np.array([float(r.get("height_m") or 0.0) for r in curbs])
         np.maximum.at(kerb, edge_i, np.clip(heights[curb_i], 0, None))
         crossed[edge_i] = True
-    transition = (flat_surface[a] == road_code) != (flat_surface[b] == road_code)
-    unmeasured = transition & ~crossed
+    return kerb, crossed
 
+
+def _graph(node_ids, centres, flat_surface, node_fids, edges):
+    """The networkx graph of the walkable cells *node_ids* (V,) (their centre, surface and
+    source fid *node_fids*, V) and the *edges*: (a, b, length_m, width_m, slope_pct,
+    step_count, kerb_height_m) each."""
     graph = nx.Graph()
-    node_ids = np.flatnonzero(walk)
-    fids = [rec.get("fid", index + 1) for _, index, rec in feats]
-    node_feature = feature.ravel()[node_ids]
     graph.add_nodes_from(
-        (n, {"xy": (x, y), "surface": SURFACES[s], "fid": fids[f]})
+        (n, {"xy": (x, y), "surface": SURFACES[s], "fid": f})
         for n, (x, y), s, f in zip(node_ids.tolist(), centres[node_ids].tolist(),
-                                   flat_surface[node_ids].tolist(), node_feature.tolist()))
-    kerb_values = [None if u else k for u, k in zip(unmeasured.tolist(), np.round(kerb, 3).tolist())]
+                                   flat_surface[node_ids].tolist(), node_fids))
     graph.add_edges_from(
         (u, v, {"length_m": ln, "width_m": w, "slope_pct": sl, "step_count": st, "kerb_height_m": kb})
-        for u, v, ln, w, sl, st, kb in zip(a.tolist(), b.tolist(), length.tolist(), np.round(width, 3).tolist(),
-                                           edge_slope.tolist(), edge_steps.tolist(), kerb_values))
-    return PedestrianNetwork(graph=graph, grid=grid, xy=centres[node_ids], nodes=node_ids)
+        for u, v, ln, w, sl, st, kb in edges)
+    return graph
 
 
 def _allowed(net, profile):
     return nx.subgraph_view(net.graph, filter_edge=lambda u, v: profile.allows(net.graph.edges[u, v]))
+
+
+@dataclasses.dataclass
+class RouteResult:
+    """The route :func:`route` found for a profile.
+
+    Attributes
+    ----------
+    found : bool
+        Whether the profile can take the route.
+    geometry : shapely LineString or Point, or None
+        The route; when none is allowed, the shortest route ignoring the profile; None
+        when the two points lie on surfaces that do not connect at all.
+    length_m : float or None
+        Its length (m).
+    blocking : list of dict
+        When not found: the edges of that unconstrained route the profile refuses, merged
+        into one record per barrier (``reason``, ``value``, ``limit``, ``xy``,
+        ``surface``, ``fid``), in route order.
+    message : str
+        What blocks the route ("" when found).
+    """
+
+    found: bool
+    geometry: object
+    length_m: float
+    blocking: list
+    message: str
 
 
 def route(net, start_xy, end_xy, profile):
@@ -266,11 +328,7 @@ def route(net, start_xy, end_xy, profile):
 
     Returns
     -------
-    dict: ``found`` (bool), ``geometry`` (LineString of the route, or of the shortest
-    route ignoring the profile when none is allowed, or None), ``length_m``, and
-    ``blocking``: when not found, the edges of that unconstrained route the profile
-    refuses, merged into one record per barrier (``reason``, ``value``, ``limit``,
-    ``xy``, ``surface``, ``fid``), in route order.
+    RouteResult
     """
     s, t = net.nearest(start_xy), net.nearest(end_xy)
     g = net.graph
@@ -282,33 +340,39 @@ def route(net, start_xy, end_xy, profile):
         try:
             path = nx.shortest_path(g, s, t, weight="length_m")
         except nx.NetworkXNoPath:
-            return {"found": False, "geometry": None, "length_m": None, "blocking": [],
-                    "message": "the two points lie on surfaces that do not connect at all"}
+            return RouteResult(found=False, geometry=None, length_m=None, blocking=[],
+                               message="the two points lie on surfaces that do not connect at all")
     coords = [g.nodes[n]["xy"] for n in path]
     geometry = shapely.LineString(coords) if len(coords) > 1 else shapely.Point(coords[0])
     length = float(sum(g.edges[u, v]["length_m"] for u, v in zip(path[:-1], path[1:])))
+    blocking = [] if found else _blocking(g, path, profile)
+    return RouteResult(found=found, geometry=geometry, length_m=round(length, 2), blocking=blocking,
+                       message="" if found else f"no route for {profile.name}: "
+                                                + "; ".join(f"{b['reason']} at ({b['xy'][0]:.1f}, {b['xy'][1]:.1f})"
+                                                            for b in blocking))
+
+
+def _blocking(g, path, profile):
+    """The edges of *path* (node ids) on graph *g* that *profile* refuses, merged into one
+    record per barrier (consecutive edges refused for one reason), in route order."""
     blocking = []
-    if not found:
-        for u, v in zip(path[:-1], path[1:]):
-            edge = g.edges[u, v]
-            for attr, value, limit in profile.violations(edge):
-                reason = BLOCK_REASONS[attr]
-                node = g.nodes[v] if g.nodes[v]["surface"] != "roads" else g.nodes[u]
-                if blocking and blocking[-1]["reason"] == reason and blocking[-1]["_last"] == u:
-                    blocking[-1]["_last"] = v  # the same barrier, one cell further
-                    if value is not None and blocking[-1]["value"] is not None:
-                        blocking[-1]["value"] = max(blocking[-1]["value"], value) if attr != "width_m" \
-                            else min(blocking[-1]["value"], value)
-                    continue
-                blocking.append({"reason": reason, "value": value, "limit": limit, "_last": v,
-                                 "xy": tuple(np.mean([g.nodes[u]["xy"], g.nodes[v]["xy"]], axis=0)),
-                                 "surface": node["surface"], "fid": node["fid"]})
-        for b in blocking:
-            b.pop("_last")
-    return {"found": found, "geometry": geometry, "length_m": round(length, 2), "blocking": blocking,
-            "message": "" if found else f"no route for {profile.name}: "
-                                        + "; ".join(f"{b['reason']} at ({b['xy'][0]:.1f}, {b['xy'][1]:.1f})"
-                                                    for b in blocking)}
+    for u, v in zip(path[:-1], path[1:]):
+        edge = g.edges[u, v]
+        for attr, value, limit in profile.violations(edge):
+            reason = BLOCK_REASONS[attr]
+            node = g.nodes[v] if g.nodes[v]["surface"] != "roads" else g.nodes[u]
+            if blocking and blocking[-1]["reason"] == reason and blocking[-1]["_last"] == u:
+                blocking[-1]["_last"] = v  # the same barrier, one cell further
+                if value is not None and blocking[-1]["value"] is not None:
+                    blocking[-1]["value"] = max(blocking[-1]["value"], value) if attr != "width_m" \
+                        else min(blocking[-1]["value"], value)
+                continue
+            blocking.append({"reason": reason, "value": value, "limit": limit, "_last": v,
+                             "xy": tuple(np.mean([g.nodes[u]["xy"], g.nodes[v]["xy"]], axis=0)),
+                             "surface": node["surface"], "fid": node["fid"]})
+    for b in blocking:
+        b.pop("_last")
+    return blocking
 
 
 def unreachable(net, profile, min_area_m2=1.0):
@@ -383,25 +447,36 @@ ROUTE_LAYERS = {
 }
 
 
+@dataclasses.dataclass
+class AccessibleRoute:
+    """What :func:`accessible_route` found.
+
+    Attributes
+    ----------
+    layers : dict layer of :data:`ROUTE_LAYERS` -> records (``geometry`` + fields)
+    result : RouteResult
+    """
+
+    layers: dict
+    result: RouteResult
+
+
 def accessible_route(layers, start_xy, end_xy, profile, cell_m=0.5):
     """Route, blocking points and unreachable places of *profile* on *layers*.
 
     Returns
     -------
-    dict layer of :data:`ROUTE_LAYERS` -> records (``geometry`` + fields), and the
-    route's dict from :func:`route` under ``"result"``.
+    AccessibleRoute
     """
     net = build_network(layers, cell_m=cell_m)
     res = route(net, start_xy, end_xy, profile)
-    out = {"route": [], "blocking": [], "unreachable": unreachable(net, profile), "result": res}
-    if res["geometry"] is not None and res["geometry"].geom_type == "LineString":
-        out["route"].append({"geometry": res["geometry"], "found": int(res["found"]), "length_m": res["length_m"],
-                             "profile": profile.name, "message": res["message"][:250]})
-    for b in res["blocking"]:
+    out = {"route": [], "blocking": [], "unreachable": unreachable(net, profile)}
+    if res.geometry is not None and res.geometry.geom_type == "LineString":
+        out["route"].append({"geometry": res.geometry, "found": int(res.found), "length_m": res.length_m,
+                             "profile": profile.name, "message": res.message[:250]})
+    for b in res.blocking:
         out["blocking"].append({"geometry": shapely.Point(b["xy"]), "reason": b["reason"], "value": b["value"],
                                 "limit": None if b["limit"] is None or math.isinf(b["limit"]) else b["limit"],
                                 "surface": b["surface"], "source_fid": b["fid"], "profile": profile.name})
-    return out
+    return AccessibleRoute(layers=out, result=res)
 
-
-__all__ += ["ROUTE_LAYERS", "accessible_route"]

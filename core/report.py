@@ -214,16 +214,39 @@ def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard
     evaluation : metrics.Evaluation, optional (classification against a reference)
     notes : iterable of str, what the classifier logged (assumptions made)
     standard : Standard, optional (thresholds drawn on the plots)
-    """
-    s = summary
-    tiles = f" in {s['tiles']} tiles" if s["tiles"] > 1 else ""
-    out = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-           f"<title>Accessibility audit – {html.escape(s['scan'])}</title><style>{_CSS}</style></head><body>",
-           f"<h1>Accessibility audit – {html.escape(s['scan'])}</h1>",
-           f"<p class='meta'>Urban Ground, {datetime.date.today().isoformat()} · standard: "
-           f"{html.escape(s['standard_name'])} · {s['points']:,} points{tiles}</p>"]
 
-    out.append(f"<h2 id='summary'>{REPORT_SECTIONS['summary']}</h2><div class='kpi'>")
+    The sections of :data:`REPORT_SECTIONS`, in order: the headline figures, the barriers
+    by reason and severity, the maps, the tables of staircases, ramps and sidewalks, the
+    unreachable places, the distributions of curb heights and sidewalk widths, and the
+    classification (with the notes).
+    """
+    out = _heading(summary)
+    out += _summary_section(summary)
+    out += _barriers_section(summary)
+    out.append(f"<h2 id='maps'>{REPORT_SECTIONS['maps']}</h2>")
+    for caption, png in (maps or {}).items():
+        out.append(_img(png, caption))
+    out += _feature_sections(layers)
+    out += _unreachable_section(summary, layers)
+    out += _distributions_section(layers, standard)
+    out += _classification_section(summary, evaluation, notes)
+    out.append("</body></html>")
+    return "\n".join(out)
+
+
+def _heading(s):
+    """The page's head and title lines (list of str) for the summary *s*."""
+    tiles = f" in {s['tiles']} tiles" if s["tiles"] > 1 else ""
+    return [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+            f"<title>Accessibility audit – {html.escape(s['scan'])}</title><style>{_CSS}</style></head><body>",
+            f"<h1>Accessibility audit – {html.escape(s['scan'])}</h1>",
+            f"<p class='meta'>Urban Ground, {datetime.date.today().isoformat()} · standard: "
+            f"{html.escape(s['standard_name'])} · {s['points']:,} points{tiles}</p>"]
+
+
+def _summary_section(s):
+    """The headline figures of the summary *s* (list of HTML str)."""
+    out = [f"<h2 id='summary'>{REPORT_SECTIONS['summary']}</h2><div class='kpi'>"]
     kpis = [(f"{s['curb_km']:.3f} km", "of curb"),
             (f"{s['curb_km_by_kerb']['raised']:.3f} km", "raised curb"),
             (f"{s['sidewalk_area_m2']:,.0f} m²", f"sidewalk ({s['sidewalks']} areas)"),
@@ -234,43 +257,53 @@ def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard
             (f"{s['unreachable_m2']:,.0f} m²", "unreachable by wheelchair")]
     out += [f"<div><b>{html.escape(v)}</b>{html.escape(k)}</div>" for v, k in kpis]
     out.append("</div>")
+    return out
 
-    out.append(f"<h2 id='barriers'>{REPORT_SECTIONS['barriers']}</h2>")
+
+def _barriers_section(s):
+    """The table of barriers by reason and severity of the summary *s* (list of HTML str)."""
     reasons = CODED_VALUES["reason"]
     severities = CODED_VALUES["severity"]
     grid = {(r["reason"], r["severity"]): r["count"] for r in s["barriers_by_reason_severity"]}
     rows = [dict({"reason": r}, **{sv: grid.get((r, sv), 0) for sv in severities},
                  total=sum(grid.get((r, sv), 0) for sv in severities)) for r in reasons]
     rows = [r for r in rows if r["total"]]
-    out.append(_table(rows, [("reason", "reason")] + [(sv, sv) for sv in severities] + [("total", "total")],
-                      empty="no barrier found"))
+    return [f"<h2 id='barriers'>{REPORT_SECTIONS['barriers']}</h2>",
+            _table(rows, [("reason", "reason")] + [(sv, sv) for sv in severities] + [("total", "total")],
+                   empty="no barrier found")]
 
-    out.append(f"<h2 id='maps'>{REPORT_SECTIONS['maps']}</h2>")
-    for caption, png in (maps or {}).items():
-        out.append(_img(png, caption))
 
-    out.append(f"<h2 id='stairs'>{REPORT_SECTIONS['stairs']}</h2>")
-    stairs = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("stairs", []))]
-    out.append(_table(stairs, [("fid", "fid"), ("step_count", "steps"), ("riser_height_m", "riser (m)"),
-                               ("riser_min_m", "min"), ("riser_max_m", "max"), ("tread_depth_m", "tread (m)"),
-                               ("tread_min_m", "min"), ("tread_max_m", "max"), ("width_m", "width (m)"),
-                               ("total_rise_m", "rise (m)"), ("ramp_nearby", "ramp nearby"),
-                               ("compliant", "compliant"), ("issues", "issues")]))
-    out.append(f"<h2 id='ramps'>{REPORT_SECTIONS['ramps']}</h2>")
-    ramps = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("ramps", []))]
-    out.append(_table(ramps, [("fid", "fid"), ("kind", "kind"), ("running_slope_pct", "running slope (%)"),
-                              ("cross_slope_pct", "cross slope (%)"), ("length_m", "run (m)"),
-                              ("width_m", "width (m)"), ("rise_m", "rise (m)"), ("compliant", "compliant"),
-                              ("issues", "issues")]))
-    out.append(f"<h2 id='sidewalks'>{REPORT_SECTIONS['sidewalks']}</h2>")
-    walks = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("sidewalks", []))]
-    out.append(_table(walks, [("fid", "fid"), ("min_width_m", "min clear width (m)"),
-                              ("mean_width_m", "mean width (m)"), ("area_m2", "area (m²)"),
-                              ("length_m", "length (m)"), ("cross_slope_pct", "cross slope (%)"),
-                              ("running_slope_pct", "running slope (%)"), ("compliant", "compliant"),
-                              ("issues", "issues")]))
+#: layer -> the columns of its table in the report: [(field, heading)]
+_FEATURE_COLUMNS = {
+    "stairs": [("fid", "fid"), ("step_count", "steps"), ("riser_height_m", "riser (m)"),
+               ("riser_min_m", "min"), ("riser_max_m", "max"), ("tread_depth_m", "tread (m)"),
+               ("tread_min_m", "min"), ("tread_max_m", "max"), ("width_m", "width (m)"),
+               ("total_rise_m", "rise (m)"), ("ramp_nearby", "ramp nearby"),
+               ("compliant", "compliant"), ("issues", "issues")],
+    "ramps": [("fid", "fid"), ("kind", "kind"), ("running_slope_pct", "running slope (%)"),
+              ("cross_slope_pct", "cross slope (%)"), ("length_m", "run (m)"),
+              ("width_m", "width (m)"), ("rise_m", "rise (m)"), ("compliant", "compliant"),
+              ("issues", "issues")],
+    "sidewalks": [("fid", "fid"), ("min_width_m", "min clear width (m)"),
+                  ("mean_width_m", "mean width (m)"), ("area_m2", "area (m²)"),
+                  ("length_m", "length (m)"), ("cross_slope_pct", "cross slope (%)"),
+                  ("running_slope_pct", "running slope (%)"), ("compliant", "compliant"),
+                  ("issues", "issues")],
+}
 
-    out.append(f"<h2 id='unreachable'>{REPORT_SECTIONS['unreachable']}</h2>")
+
+def _feature_sections(layers):
+    """The tables of every staircase, ramp and sidewalk (list of HTML str)."""
+    out = []
+    for name, columns in _FEATURE_COLUMNS.items():
+        out.append(f"<h2 id='{name}'>{REPORT_SECTIONS[name]}</h2>")
+        out.append(_table([dict(r, fid=i + 1) for i, r in enumerate(layers.get(name, []))], columns))
+    return out
+
+
+def _unreachable_section(s, layers):
+    """The places a wheelchair user cannot reach (list of HTML str)."""
+    out = [f"<h2 id='unreachable'>{REPORT_SECTIONS['unreachable']}</h2>"]
     lost = [dict(r, fid=i + 1) for i, r in enumerate(layers.get("unreachable", []))]
     if lost:
         out.append(f"<p>On the pedestrian network (sidewalks, ramps, curb ramps, stairs, road crossings on a "
@@ -278,8 +311,13 @@ def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard
                    f"{s['unreachable_m2']:,.0f} m² in {len(lost)} places cannot be reached from the road.</p>")
     out.append(_table(lost, [("fid", "fid"), ("area_m2", "area (m²)"), ("surfaces", "on"),
                              ("blocked_by", "cut off by")], empty="every walkable place can be reached"))
+    return out
 
-    out.append(f"<h2 id='distributions'>{REPORT_SECTIONS['distributions']}</h2>")
+
+def _distributions_section(layers, standard):
+    """The histograms of curb heights and sidewalk widths, with the thresholds of
+    *standard* (or none) drawn on them (list of HTML str)."""
+    out = [f"<h2 id='distributions'>{REPORT_SECTIONS['distributions']}</h2>"]
     curbs = layers.get("curbs", [])
     limits_h, limits_w = [], []
     if standard is not None:
@@ -299,8 +337,13 @@ def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard
     out.append(_img(histogram_png([r.get("min_width_m") for r in layers.get("sidewalks", [])], bins=10,
                                   xlabel="narrowest clear width (m)", ylabel="sidewalks", limits=limits_w),
                     "Sidewalk clear widths"))
+    return out
 
-    out.append(f"<h2 id='classification'>{REPORT_SECTIONS['classification']}</h2>")
+
+def _classification_section(s, evaluation, notes):
+    """The points by class, the scores against a reference (if any) and the classifier's
+    notes (list of HTML str)."""
+    out = [f"<h2 id='classification'>{REPORT_SECTIONS['classification']}</h2>"]
     total = max(1, s["points"])
     out.append(_table([{"class": k, "points": v, "share": f"{100 * v / total:.2f} %"}
                        for k, v in s["class_counts"].items()],
@@ -314,8 +357,7 @@ def build_report(summary, layers, maps=None, evaluation=None, notes=(), standard
     if notes:
         out.append("<p class='meta'>Classifier notes:</p><ul class='meta'>"
                    + "".join(f"<li>{html.escape(n)}</li>" for n in notes) + "</ul>")
-    out.append("</body></html>")
-    return "\n".join(out)
+    return out
 
 
 def class_count_names(classification):

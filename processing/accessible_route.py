@@ -107,11 +107,11 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         for key, layer in (("ROUTE", "route"), ("BLOCKING", "blocking"), ("UNREACHABLE", "unreachable")):
             gtype, fields = ROUTE_LAYERS[layer]
             results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs,
-                                               out[layer], gtype)
-        res = out["result"]
-        if res["found"]:
-            feedback.pushInfo(self.tr(f"Route found: {res['length_m']:.1f} m"))
+                                               out.layers[layer], gtype)
+        res = out.result
+        if res.found:
+            feedback.pushInfo(self.tr(f"Route found: {res.length_m:.1f} m"))
         else:
-            feedback.pushWarning(res["message"])
-        results.update({"FOUND": int(res["found"]), "LENGTH_M": res["length_m"], "MESSAGE": res["message"]})
+            feedback.pushWarning(res.message)
+        results.update({"FOUND": int(res.found), "LENGTH_M": res.length_m, "MESSAGE": res.message})
         return results

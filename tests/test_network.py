@@ -50,24 +50,24 @@ def test_network_edges_carry_width_slope_kerb_and_steps():
 def test_raised_curb_blocks_a_wheelchair_and_not_a_walker():
     net = build_network(_street())
     walk = route(net, (10, 3), (10, 8), Profile.walking())
-    assert walk["found"] and walk["length_m"] == pytest.approx(5.0, abs=0.8)
+    assert walk.found and walk.length_m == pytest.approx(5.0, abs=0.8)
     wheel = route(net, (10, 3), (10, 8), WHEELCHAIR)
-    assert not wheel["found"]
-    assert [b["reason"] for b in wheel["blocking"]] == ["kerb_too_high"]
-    assert wheel["blocking"][0]["value"] == pytest.approx(0.12)
-    assert wheel["blocking"][0]["limit"] == pytest.approx(0.03)
-    assert abs(wheel["blocking"][0]["xy"][1] - 6.0) < 0.5  # at the curb
-    assert "kerb_too_high" in wheel["message"]
+    assert not wheel.found
+    assert [b["reason"] for b in wheel.blocking] == ["kerb_too_high"]
+    assert wheel.blocking[0]["value"] == pytest.approx(0.12)
+    assert wheel.blocking[0]["limit"] == pytest.approx(0.03)
+    assert abs(wheel.blocking[0]["xy"][1] - 6.0) < 0.5  # at the curb
+    assert "kerb_too_high" in wheel.message
 
 
 def test_wheelchair_detours_over_the_lowered_stretch():
     net = build_network(_street(lowered=True))
     walk = route(net, (2, 3), (2, 8), Profile.walking())
     wheel = route(net, (2, 3), (2, 8), WHEELCHAIR)
-    assert walk["found"] and wheel["found"]
-    assert wheel["length_m"] > walk["length_m"] + 8  # via x = 8-12 and back
-    xs = [x for x, _ in wheel["geometry"].coords]
-    crossing = [x for (x, y0), (_, y1) in zip(wheel["geometry"].coords[:-1], wheel["geometry"].coords[1:])
+    assert walk.found and wheel.found
+    assert wheel.length_m > walk.length_m + 8  # via x = 8-12 and back
+    xs = [x for x, _ in wheel.geometry.coords]
+    crossing = [x for (x, y0), (_, y1) in zip(wheel.geometry.coords[:-1], wheel.geometry.coords[1:])
                 if (y0 - 6) * (y1 - 6) < 0]
     assert crossing and all(7.5 <= x <= 12.5 for x in crossing) and max(xs) >= 7.5
 
@@ -75,12 +75,12 @@ def test_wheelchair_detours_over_the_lowered_stretch():
 def test_narrow_passage_blocks_a_wheelchair():
     net = build_network(_street(lowered=True, neck_m=0.6))
     wheel = route(net, (10, 8), (18, 8), WHEELCHAIR)
-    assert not wheel["found"]
-    assert "too_narrow" in [b["reason"] for b in wheel["blocking"]]
-    narrow = [b for b in wheel["blocking"] if b["reason"] == "too_narrow"][0]
+    assert not wheel.found
+    assert "too_narrow" in [b["reason"] for b in wheel.blocking]
+    narrow = [b for b in wheel.blocking if b["reason"] == "too_narrow"][0]
     assert narrow["value"] < 0.8 and 13.5 <= narrow["xy"][0] <= 15.5
     wide = Profile(name="narrow chair", min_width_m=0.5)
-    assert route(net, (10, 8), (18, 8), wide)["found"]
+    assert route(net, (10, 8), (18, 8), wide).found
 
 
 def test_terrace_up_steps_is_unreachable_by_wheelchair():
@@ -93,13 +93,13 @@ def test_terrace_up_steps_is_unreachable_by_wheelchair():
     assert place["geometry"].buffer(0.3).contains(shapely.box(0.5, 10.5, 5.5, 13.5))
     assert unreachable(net, Profile.walking()) == []
     up = route(net, (3, 8), (3, 12), WHEELCHAIR)
-    assert not up["found"] and [b["reason"] for b in up["blocking"]] == ["steps"]
+    assert not up.found and [b["reason"] for b in up.blocking] == ["steps"]
 
 
 def test_accessible_route_records_and_bad_points():
     out = accessible_route(_street(), (10, 3), (10, 8), WHEELCHAIR)
-    assert out["route"][0]["found"] == 0 and out["blocking"][0]["reason"] == "kerb_too_high"
-    assert math.isclose(out["blocking"][0]["limit"], 0.03)
+    assert out.layers["route"][0]["found"] == 0 and out.layers["blocking"][0]["reason"] == "kerb_too_high"
+    assert math.isclose(out.layers["blocking"][0]["limit"], 0.03)
     with pytest.raises(InputError, match="walkable surface"):
         accessible_route(_street(), (100, 100), (10, 8), WHEELCHAIR)
     with pytest.raises(InputError, match="no sidewalk"):
