@@ -136,9 +136,9 @@ def _cmd_extract(args):
         from .core.io import check_output_path
 
         check_output_path(args.osm, inputs=[args.input], overwrite=args.overwrite)
-    layers, std, crs_wkt = extract_file(args.input, args.output, standard=args.standard,
-                                        progress=_Progress("extracting"), overwrite=args.overwrite,
-                                        tile_m=args.tile_m, scheduler=args.scheduler)
+    extracted = extract_file(args.input, args.output, standard=args.standard, progress=_Progress("extracting"),
+                             overwrite=args.overwrite, tile_m=args.tile_m, scheduler=args.scheduler)
+    layers, std, crs_wkt = extracted.layers, extracted.standard, extracted.crs_wkt
     print(f"Accessibility layers ({std.name}) -> {os.path.abspath(args.output)}")
     for name in LAYERS:
         print(f"  {name:10s} {len(layers.get(name, [])):5d}")
@@ -149,15 +149,15 @@ def _cmd_extract(args):
 
 
 def _cmd_audit(args):
-    from .core.audit import audit_inputs, run_audit
+    from .core.audit import AuditOptions, audit_inputs, run_audit
     from .core.classify import load_params
 
     inputs = audit_inputs(args.input, args.input_dir)
     params = load_params(args.config)
     stage_progress = _Progress("auditing")
-    result = run_audit(inputs, args.output_dir, trajectory=args.trajectory, standard=args.standard,
-                       params=params, reference=args.reference, progress=stage_progress,
-                       overwrite=args.overwrite, scheduler=args.scheduler, tile_m=args.tile_m)
+    result = run_audit(inputs, args.output_dir, AuditOptions(
+        trajectory=args.trajectory, standard=args.standard, params=params, reference=args.reference,
+        progress=stage_progress, overwrite=args.overwrite, scheduler=args.scheduler, tile_m=args.tile_m))
     for msg in result.messages:
         print(f"note: {msg}", file=sys.stderr)
     s = result.summary

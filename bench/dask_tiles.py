@@ -53,7 +53,7 @@ def main():
     args = ap.parse_args()
     import laspy
 
-    from urban_ground.core.audit import run_audit
+    from urban_ground.core.audit import AuditOptions, run_audit
     from urban_ground.core.synthetic import generate_scene, write_scene
     from urban_ground.core.tiles import cut_tiles
 
@@ -70,8 +70,8 @@ def main():
         times = {}
         for label, scheduler in (("serial", None), ("dask", "local")):
             t0 = time.perf_counter()
-            run_audit(tiles, os.path.join(work, label), trajectory=paths["trajectory"], scheduler=scheduler,
-                      overwrite=True)
+            run_audit(tiles, os.path.join(work, label),
+                      AuditOptions(trajectory=paths["trajectory"], scheduler=scheduler, overwrite=True))
             times[label] = time.perf_counter() - t0
             print(f"{label}: {times[label]:.1f} s", flush=True)
         with open(times_path, "w") as fh:

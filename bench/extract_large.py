@@ -28,10 +28,11 @@ t0 = time.perf_counter()
 path, mode, strip_m = sys.argv[1], sys.argv[2], float(sys.argv[3])
 if mode == "strips":
     from urban_ground.core.features.strips import extract_large
-    layers, _, _, n_strips = extract_large(path, tile_m=strip_m)
+    result = extract_large(path, tile_m=strip_m)
+    layers, n_strips = result.layers, result.strips
 else:
     from urban_ground.core.features import extract_cloud_file
-    layers, _, _ = extract_cloud_file(path)
+    layers = extract_cloud_file(path).layers
     n_strips = 0
 seconds = time.perf_counter() - t0
 kerb = collections.defaultdict(float)

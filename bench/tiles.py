@@ -18,7 +18,7 @@ import time
 
 import numpy as np
 
-from urban_ground.core.audit import run_audit
+from urban_ground.core.audit import AuditOptions, run_audit
 from urban_ground.core.io import read_cloud
 from urban_ground.core.synthetic import generate_scene, write_scene
 from urban_ground.core.tiles import cut_tiles
@@ -81,11 +81,11 @@ def main():
     paths = write_scene(scene, os.path.join(work, "scene"))
     tiles = cut_tiles(paths["scene"], os.path.join(work, "tiles"), args.tiles, args.overlap_m)
     t0 = time.perf_counter()
-    whole = run_audit([paths["scene"]], os.path.join(work, "whole"), trajectory=paths["trajectory"],
-                      overwrite=True)
+    whole = run_audit([paths["scene"]], os.path.join(work, "whole"),
+                      AuditOptions(trajectory=paths["trajectory"], overwrite=True))
     t_whole = time.perf_counter() - t0
     t0 = time.perf_counter()
-    tiled = run_audit(tiles, os.path.join(work, "tiled"), trajectory=paths["trajectory"], overwrite=True)
+    tiled = run_audit(tiles, os.path.join(work, "tiled"), AuditOptions(trajectory=paths["trajectory"], overwrite=True))
     t_tiled = time.perf_counter() - t0
     a = read_cloud(whole.paths["classified"])
     b = read_cloud(tiled.paths["classified"])

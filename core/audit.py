@@ -25,12 +25,26 @@ import logging
 import os
 import shutil
 import tempfile
+import time
 
 import numpy as np
 
+from . import report as rpt
 from .errors import InputError, OutputError
+from .executor import run_tasks
+from .features import LAYERS, extract_cloud, load_standard, write_layers
+from .features.osm import export_osm
+from .features.strips import extract_large
+from .io import iter_chunks, read_cloud, read_header
+from .io.raster import class_grid, write_class_geotiff
+from .metrics import evaluate_files
+from .network import ROUTE_LAYERS, Profile, build_network, unreachable
+from .progress import Stages
+from .stream import classify_scan, default_strip_m
+from .tiles import classify_tile, find_tiles, merge_classified
 
-__all__ = ["AUDIT_STAGES", "AUDIT_OUTPUTS", "AuditResult", "run_audit", "audit_inputs"]
+__all__ = ["AUDIT_STAGES", "AUDIT_OUTPUTS", "AuditOptions", "AuditResult", "run_audit", "audit_inputs",
+           "check_output_dir"]
 
 log = logging.getLogger(__name__)
 
@@ -40,6 +54,58 @@ AUDIT_OUTPUTS = {"classified": "classified.laz", "gpkg": "accessibility.gpkg",
                  "osm": "accessibility_osm.geojson", "classes": "classes.tif", "map": "map.png",
                  "report": "report.html", "pdf": "report.pdf", "summary": "summary.json"}
 _CLASS_CELL_M = 0.2  # the grid of classes.tif: fine enough to show a curb, small enough to draw fast
+
+
+@dataclasses.dataclass
+class AuditOptions:
+    """How an audit is run (:func:`run_audit`); every option has a default.
+
+    Attributes
+    ----------
+    trajectory : str or Trajectory, optional
+        The scanner trajectory (CSV path); without one the road is found from the scan.
+    standard : str
+        A profile id or the path of a profile JSON.
+    params : ClassifierParams, optional
+    reference : str, optional
+        A reference cloud with the same points as the (merged) scan; its
+        ``classification`` is scored and the table goes into the report.
+    overwrite : bool
+        Whether outputs already in the output folder may be replaced.
+    scheduler : None, "local" or a Dask scheduler address
+        Where the tiles (or strips) are classified (core/executor.py); None: here, one
+        after another.
+    tile_m, overlap_m : float, optional
+        Classify a single scan in strips *tile_m* wide with *overlap_m* of context
+        (core/stream.py): memory is then set by the strip, not the scan.
+    worker : bool
+        Classify a single scan in a separate Python process (core/worker.py), so that a
+        native crash is an error message and not the end of the calling QGIS session.
+    render_maps : callable(staging_dir, paths, layers) -> dict caption -> PNG bytes, optional
+        Renders the maps (QGIS does it inside QGIS); default :func:`report.draw_map`.
+    export_pdf : callable(staging_dir, paths, summary, pdf_path), optional
+        Writes the PDF (a QGIS print layout); without it no PDF is written.
+    progress : callable(float), optional; may raise ``Cancelled``
+    on_stage : callable(str), optional; called as each of :data:`AUDIT_STAGES` begins
+    progress_per_stage : bool
+        *progress* gets the fraction of the current stage instead of the whole run's
+        (for QGIS's multi-step feedback).
+    """
+
+    trajectory: object = None
+    standard: str = "iso21542"
+    params: object = None
+    reference: str = None
+    overwrite: bool = False
+    scheduler: object = None
+    tile_m: float = None
+    overlap_m: float = 5.0
+    worker: bool = False
+    render_maps: object = None
+    export_pdf: object = None
+    progress: object = None
+    on_stage: object = None
+    progress_per_stage: bool = False
 
 
 @dataclasses.dataclass
@@ -56,8 +122,6 @@ class AuditResult:
 
 def audit_inputs(input_path=None, input_dir=None):
     """The scan files of an audit: one file, or every LAS/LAZ of a folder (sorted)."""
-    from .tiles import find_tiles
-
     if bool(input_path) == bool(input_dir):
         raise InputError("Give either one input scan or a folder of tiles (not both, not neither).")
     if input_dir:
@@ -67,7 +131,16 @@ def audit_inputs(input_path=None, input_dir=None):
     return [input_path]
 
 
-def _check_output_dir(output_dir, inputs, overwrite):
+def check_output_dir(output_dir, inputs, overwrite):
+    """The absolute output folder of an audit, created if missing, after checking that it
+    can be written and that no output there would overwrite an input (or, without
+    *overwrite*, an existing file); staging folders left by killed runs are removed.
+
+    Raises
+    ------
+    OutputError
+        With a message that says what to change.
+    """
     output_dir = os.path.abspath(os.fspath(output_dir))
     parent = os.path.dirname(output_dir)
     if not os.path.isdir(parent):
@@ -96,8 +169,6 @@ _STALE_S = 24 * 3600  # a staging folder this old is left by a run that was kill
 
 def _remove_stale_staging(output_dir):
     """Remove staging folders left by audits that were killed (a crash of QGIS, kill -9)."""
-    import time
-
     for name in os.listdir(output_dir):
         path = os.path.join(output_dir, name)
         if name.startswith(_STAGING_PREFIX) and os.path.isdir(path):
@@ -107,41 +178,9 @@ def _remove_stale_staging(output_dir):
                     log.info("removed %s, left by an audit that did not finish", path)
 
 
-class _Stages:
-    """Progress over the stages: *progress* gets the run's fraction, *on_stage* each stage's name."""
-
-    def __init__(self, progress, on_stage, skip=(), per_stage=False):
-        self.progress, self.on_stage, self.per_stage = progress, on_stage, per_stage
-        self.shares = {k: v for k, v in AUDIT_STAGES.items() if k not in skip}
-        total = sum(self.shares.values())
-        self.shares = {k: v / total for k, v in self.shares.items()}
-        self.start = 0.0
-        self.share = 0.0
-
-    def begin(self, name):
-        if self.per_stage and self.progress and self.share:
-            self.progress(1.0)  # the stage before is complete
-        self.start += self.share
-        self.share = self.shares[name]
-        if self.on_stage:
-            self.on_stage(name)
-        self(0.0)
-
-    def __call__(self, fraction):
-        if self.progress:
-            fraction = min(1.0, float(fraction))
-            self.progress(fraction if self.per_stage else min(1.0, self.start + self.share * fraction))
-
-    def part(self, lo, hi):
-        """A progress function for a sub-step covering *lo*..*hi* of the current stage."""
-        return lambda f: self(lo + (hi - lo) * float(f))
-
-
 def _xy_and_classes(path):
     """x, y (N, 2) float64 in the CRS and classification (N,) uint8 of a LAS/LAZ, read in
     chunks (io.iter_chunks; 17 bytes a point, not the whole records)."""
-    from .io import iter_chunks, read_header
-
     n = read_header(path).point_count
     xy = np.empty((n, 2), dtype=np.float64)
     cls = np.empty(n, dtype=np.uint8)
@@ -152,9 +191,7 @@ def _xy_and_classes(path):
     return xy, cls
 
 
-def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=None, reference=None,
-              render_maps=None, export_pdf=None, progress=None, on_stage=None, progress_per_stage=False,
-              overwrite=False, scheduler=None, tile_m=None, overlap_m=5.0, worker=False):
+def run_audit(inputs, output_dir, options=None):
     """Classify, extract, map and report one scan or a set of tiles.
 
     Parameters
@@ -163,159 +200,53 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
         One LAS/LAZ scan, or the tiles of one survey (they may overlap or touch).
     output_dir : str
         Created if missing (its parent must exist).
-    trajectory : str or Trajectory, optional
-        The scanner trajectory (CSV path); without one the road is found from the scan.
-    standard : str, a profile id or a JSON path
-    params : ClassifierParams, optional
-    reference : str, optional
-        A reference cloud with the same points as the (merged) scan; its
-        ``classification`` is scored and the table goes into the report.
-    render_maps : callable(staging_dir, paths, layers) -> dict caption -> PNG bytes, optional
-        Renders the maps (QGIS does it inside QGIS); default :func:`report.draw_map`.
-    export_pdf : callable(staging_dir, paths, summary, pdf_path), optional
-        Writes the PDF (a QGIS print layout); without it no PDF is written.
-    progress : callable(float), optional; may raise ``Cancelled``
-    on_stage : callable(str), optional; called as each of :data:`AUDIT_STAGES` begins
-    progress_per_stage : bool
-        *progress* gets the fraction of the current stage instead of the whole run's
-        (for QGIS's multi-step feedback).
-    overwrite : bool
-        Whether outputs already in *output_dir* may be replaced.
-    scheduler : None, "local" or a Dask scheduler address
-        Where the tiles (or strips) are classified (core/executor.py); None: here, one
-        after another.
-    tile_m, overlap_m : float, optional
-        Classify a single scan in strips *tile_m* wide with *overlap_m* of context
-        (core/stream.py): memory is then set by the strip, not the scan.
-    worker : bool
-        Classify a single scan in a separate Python process (core/worker.py), so that a
-        native crash is an error message and not the end of the calling QGIS session.
+    options : AuditOptions, optional
+        The trajectory, the standard, the classifier's parameters, a reference, where and
+        how to classify, the QGIS renderers and the progress callbacks (default: all
+        defaults).
 
     Returns
     -------
     AuditResult
-    """
-    from . import report as rpt
-    from .features import LAYERS, extract_cloud, load_standard, write_layers
-    from .features.osm import export_osm
-    from .io import read_cloud
-    from .io.raster import class_grid, write_class_geotiff
-    from .network import ROUTE_LAYERS, Profile, build_network, unreachable
 
+    Every output is written into a staging folder inside *output_dir*, stage by stage
+    (:data:`AUDIT_STAGES`): classify (:func:`_classify`), extract the layers, the places
+    a wheelchair cannot reach and the class raster (:func:`_extract`), the maps
+    (:func:`_draw_maps`), the summary and the report (:func:`_write_report`), the PDF;
+    then moved into place together.
+    """
+    opts = AuditOptions() if options is None else options
     inputs = [os.fspath(p) for p in inputs]
     if not inputs:
         raise InputError("No input scan given.")
-    output_dir = _check_output_dir(output_dir, inputs + ([reference] if reference else []), overwrite)
-    stages = _Stages(progress, on_stage, skip=() if export_pdf else ("pdf",), per_stage=progress_per_stage)
+    output_dir = check_output_dir(output_dir, inputs + ([opts.reference] if opts.reference else []), opts.overwrite)
+    stages = Stages({k: v for k, v in AUDIT_STAGES.items() if opts.export_pdf or k != "pdf"}, opts.progress,
+                    opts.on_stage, per_stage=opts.progress_per_stage)
     staging = tempfile.mkdtemp(prefix=_STAGING_PREFIX, dir=output_dir)
     paths = {k: os.path.join(staging, v) for k, v in AUDIT_OUTPUTS.items()}
-    if not export_pdf:
+    if not opts.export_pdf:
         del paths["pdf"]
     try:
-        # classify: each tile on its own, then merged (duplicates in overlaps kept once)
-        stages.begin("classify")
-        messages = []
-        if len(inputs) == 1:
-            from .stream import classify_scan, default_strip_m
-
-            res = classify_scan(inputs[0], paths["classified"], trajectory=trajectory, params=params, tile_m=tile_m,
-                                overlap_m=overlap_m, scheduler=scheduler, progress=stages, worker=worker,
-                                on_guard=lambda reason: messages.append(
-                                    f"{reason}: classified in {default_strip_m(inputs[0], overlap_m):g} m strips"))
-            messages += res["messages"]
-            if res["strips"]:
-                messages.append(f"classified in {res['strips']} strips; {res['regions_joined']} regions joined "
-                                f"across their borders")
-        else:
-            from .executor import run_tasks
-            from .tiles import classify_tile, merge_classified
-
-            tile_dir = os.path.join(staging, "tiles")
-            os.makedirs(tile_dir)
-            tile_out = [os.path.join(tile_dir, f"{i:04d}_{os.path.splitext(os.path.basename(path))[0]}.laz")
-                        for i, path in enumerate(inputs)]
-            tile_messages = run_tasks(classify_tile, [(path, out, trajectory, params)
-                                                      for path, out in zip(inputs, tile_out)],
-                                      scheduler=scheduler, progress=stages.part(0.0, 0.9), task_progress=True)
-            for path, msgs in zip(inputs, tile_messages):
-                messages += [f"{os.path.basename(path)}: {m}" for m in msgs]
-            merged = merge_classified(tile_out, paths["classified"], progress=stages.part(0.9, 1.0))
-            messages.append(f"{merged['tiles']} tiles merged: {merged['points']} points, "
-                            f"{merged['duplicates']} duplicates from the overlaps dropped")
-            shutil.rmtree(tile_dir)
-
-        stages.begin("extract")
-        std = load_standard(standard)  # a bad profile is reported before the cloud is read
-        strip_m = res.get("strip_m") if len(inputs) == 1 and res["strips"] else None
-        if strip_m:
-            # a scan classified in strips is extracted in strips too (stitched at their
-            # borders), and the class raster read in chunks: memory stays set by the strip
-            from .features.strips import extract_large
-
-            layers, _, crs_wkt, n_strips = extract_large(paths["classified"], std, tile_m=strip_m,
-                                                         scheduler=scheduler, progress=stages.part(0, 0.7),
-                                                         work_dir=staging)
-            messages.append(f"layers extracted in {n_strips} strips of {strip_m:g} m, joined at their borders")
-            xy, cls = _xy_and_classes(paths["classified"])
-        else:
-            cloud = read_cloud(paths["classified"])  # read once: the layers and the class raster
-            crs_wkt = cloud.crs_wkt
-            layers, _ = extract_cloud(cloud, std, progress=stages.part(0, 0.7))
-            cls = np.asarray(cloud.las.classification)
-            xy = cloud.absolute_xyz()[:, :2]
-            del cloud
-        # the places a wheelchair user (the standard's limits) cannot reach from the street
-        profile = Profile.wheelchair(std)
-        try:
-            layers["unreachable"] = unreachable(build_network(layers), profile)
-        except InputError as exc:  # no pedestrian surface at all: nothing to reach
-            layers["unreachable"] = []
-            messages.append(f"pedestrian network: {exc}")
-        stages(0.8)
-        write_layers(paths["gpkg"], layers, crs_wkt, schema=dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]))
-        export_osm(layers, crs_wkt, paths["osm"])
-        write_class_geotiff(paths["classes"], xy, cls, crs_wkt, cell_m=_CLASS_CELL_M)
-        evaluation = None
-        if reference:
-            from .metrics import evaluate_files
-
-            evaluation = evaluate_files(paths["classified"], reference)
-        stages(1.0)
-
-        stages.begin("maps")
+        stages.start("classify")
+        messages, strip_m = _classify(inputs, paths["classified"], staging, opts, stages)
+        stages.start("extract")
+        std = load_standard(opts.standard)  # a bad profile is reported before the cloud is read
+        layers, xy, cls, evaluation = _extract(paths, std, strip_m, staging, opts, stages, messages)
+        stages.start("maps")
         scan_name = os.path.splitext(os.path.basename(inputs[0]))[0] if len(inputs) == 1 else \
             os.path.basename(os.path.dirname(os.path.abspath(inputs[0])))
-        if render_maps is not None:
-            maps = render_maps(staging, paths, layers)
-        else:
-            grid, x0, y1 = class_grid(xy, cls, _CLASS_CELL_M)
-            maps = {"Barriers over the classified points and the accessibility layers (matplotlib)":
-                    rpt.draw_map(grid, x0, y1, _CLASS_CELL_M, layers, scan_name)}
-        # map.png: the last map, the fullest one (the layers and barriers over the classes)
-        last = next((png for png in reversed(list(maps.values())) if png), None)
-        if last:
-            with open(paths["map"], "wb") as fh:
-                fh.write(last)
-        else:
-            del paths["map"]
+        maps = _draw_maps(paths, staging, layers, xy, cls, scan_name, opts.render_maps)
         del xy
         stages(1.0)
-
-        stages.begin("report")
+        stages.start("report")
         summary = rpt.audit_summary(layers, rpt.class_count_names(cls), std, scan_name, tiles=len(inputs))
-        if evaluation is not None:
-            summary["evaluation"] = evaluation.as_rows()
-        with open(paths["summary"], "w", encoding="utf-8") as fh:
-            json.dump(summary, fh, indent=1)
-        with open(paths["report"], "w", encoding="utf-8") as fh:
-            fh.write(rpt.build_report(summary, layers, maps, evaluation, messages, std))
+        _write_report(paths, summary, layers, maps, evaluation, messages, std)
         stages(1.0)
-
-        if export_pdf:
-            stages.begin("pdf")
-            export_pdf(staging, paths, summary, paths["pdf"])
+        if opts.export_pdf:
+            stages.start("pdf")
+            opts.export_pdf(staging, paths, summary, paths["pdf"])
             stages(1.0)
-
+        stages.finish()
         # every stage succeeded: move the outputs into place
         final = {}
         for key, tmp in paths.items():
@@ -327,3 +258,117 @@ def run_audit(inputs, output_dir, trajectory=None, standard="iso21542", params=N
             shutil.rmtree(staging)
     log.info("audit written to %s", output_dir)
     return AuditResult(output_dir=output_dir, paths=final, summary=summary, layers=layers, messages=messages)
+
+
+def _classify(inputs, classified_path, staging, opts, stages):
+    """Classify the scan, or each tile on its own and then merged (duplicates in the
+    overlaps kept once), into *classified_path*.
+
+    Returns
+    -------
+    messages : list of str
+        What the classifier logged, and how the scan was cut.
+    strip_m : float or None
+        The width of the strips a single scan was classified in (None: in one piece, or
+        tiles).
+    """
+    messages = []
+    if len(inputs) == 1:
+        res = classify_scan(inputs[0], classified_path, trajectory=opts.trajectory, params=opts.params,
+                            tile_m=opts.tile_m, overlap_m=opts.overlap_m, scheduler=opts.scheduler, progress=stages,
+                            worker=opts.worker,
+                            on_guard=lambda reason: messages.append(
+                                f"{reason}: classified in {default_strip_m(inputs[0], opts.overlap_m):g} m strips"))
+        messages += res["messages"]
+        if res["strips"]:
+            messages.append(f"classified in {res['strips']} strips; {res['regions_joined']} regions joined "
+                            f"across their borders")
+        return messages, (res.get("strip_m") if res["strips"] else None)
+    tile_dir = os.path.join(staging, "tiles")
+    os.makedirs(tile_dir)
+    tile_out = [os.path.join(tile_dir, f"{i:04d}_{os.path.splitext(os.path.basename(path))[0]}.laz")
+                for i, path in enumerate(inputs)]
+    tile_messages = run_tasks(classify_tile, [(path, out, opts.trajectory, opts.params)
+                                              for path, out in zip(inputs, tile_out)],
+                              scheduler=opts.scheduler, progress=stages.part(0.0, 0.9), task_progress=True)
+    for path, msgs in zip(inputs, tile_messages):
+        messages += [f"{os.path.basename(path)}: {m}" for m in msgs]
+    merged = merge_classified(tile_out, classified_path, progress=stages.part(0.9, 1.0))
+    messages.append(f"{merged['tiles']} tiles merged: {merged['points']} points, "
+                    f"{merged['duplicates']} duplicates from the overlaps dropped")
+    shutil.rmtree(tile_dir)
+    return messages, None
+
+
+def _extract(paths, std, strip_m, staging, opts, stages, messages):
+    """The layers of the classified scan, the places a wheelchair user (the standard's
+    limits) cannot reach from the street, written to the GeoPackage, the OSM export and
+    the class raster; the reference scored.
+
+    A scan classified in strips (*strip_m*) is extracted in strips too (stitched at their
+    borders), and the class raster read in chunks: memory stays set by the strip.
+
+    Returns
+    -------
+    layers : dict layer -> records (CRS frame), ``unreachable`` among them
+    xy : ndarray (N, 2) float64, the points in the CRS
+    cls : ndarray (N,) uint8, their classes
+    evaluation : metrics.Evaluation or None
+    """
+    if strip_m:
+        extracted = extract_large(paths["classified"], std, tile_m=strip_m, scheduler=opts.scheduler,
+                                  progress=stages.part(0, 0.7), work_dir=staging)
+        messages.append(f"layers extracted in {extracted.strips} strips of {strip_m:g} m, joined at their borders")
+        xy, cls = _xy_and_classes(paths["classified"])
+    else:
+        cloud = read_cloud(paths["classified"])  # read once: the layers and the class raster
+        extracted = extract_cloud(cloud, std, progress=stages.part(0, 0.7))
+        cls = np.asarray(cloud.las.classification)
+        xy = cloud.absolute_xyz()[:, :2]
+        del cloud
+    layers, crs_wkt = extracted.layers, extracted.crs_wkt
+    # the places a wheelchair user (the standard's limits) cannot reach from the street
+    profile = Profile.wheelchair(std)
+    try:
+        layers["unreachable"] = unreachable(build_network(layers), profile)
+    except InputError as exc:  # no pedestrian surface at all: nothing to reach
+        layers["unreachable"] = []
+        messages.append(f"pedestrian network: {exc}")
+    stages(0.8)
+    write_layers(paths["gpkg"], layers, crs_wkt, schema=dict(LAYERS, unreachable=ROUTE_LAYERS["unreachable"]))
+    export_osm(layers, crs_wkt, paths["osm"])
+    write_class_geotiff(paths["classes"], xy, cls, crs_wkt, cell_m=_CLASS_CELL_M)
+    evaluation = evaluate_files(paths["classified"], opts.reference) if opts.reference else None
+    stages(1.0)
+    return layers, xy, cls, evaluation
+
+
+def _draw_maps(paths, staging, layers, xy, cls, scan_name, render_maps):
+    """Render the maps (*render_maps*, or :func:`report.draw_map` with matplotlib) and
+    write the last, the fullest one (the layers and barriers over the classes), as
+    map.png (its key dropped from *paths* when no map was drawn). Returns the maps
+    (caption -> PNG bytes or None)."""
+    if render_maps is not None:
+        maps = render_maps(staging, paths, layers)
+    else:
+        grid, x0, y1 = class_grid(xy, cls, _CLASS_CELL_M)
+        maps = {"Barriers over the classified points and the accessibility layers (matplotlib)":
+                rpt.draw_map(grid, x0, y1, _CLASS_CELL_M, layers, scan_name)}
+    last = next((png for png in reversed(list(maps.values())) if png), None)
+    if last:
+        with open(paths["map"], "wb") as fh:
+            fh.write(last)
+    else:
+        del paths["map"]
+    return maps
+
+
+def _write_report(paths, summary, layers, maps, evaluation, messages, std):
+    """Write summary.json (the *summary* with the *evaluation*'s table, if any) and the
+    HTML report."""
+    if evaluation is not None:
+        summary["evaluation"] = evaluation.as_rows()
+    with open(paths["summary"], "w", encoding="utf-8") as fh:
+        json.dump(summary, fh, indent=1)
+    with open(paths["report"], "w", encoding="utf-8") as fh:
+        fh.write(rpt.build_report(summary, layers, maps, evaluation, messages, std))

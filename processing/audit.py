@@ -116,7 +116,7 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(key, self.tr(label)))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        from ..core.audit import AUDIT_STAGES, audit_inputs, run_audit
+        from ..core.audit import AUDIT_STAGES, AuditOptions, audit_inputs, run_audit
         from ..core.classify import load_params
         from ..core.features.standards import STANDARD_IDS
 
@@ -144,11 +144,11 @@ class AuditAlgorithm(UrbanGroundAlgorithm):
             multi.setCurrentStep(stages.index(name))
             feedback.pushInfo(self.tr(f"Stage {stages.index(name) + 1}/{len(stages)}: {name}"))
 
-        result = core_call(run_audit, inputs, output_dir, trajectory=trajectory, standard=standard, params=params,
-                           reference=reference, render_maps=render_maps, export_pdf=export_pdf if want_pdf else None,
-                           progress=progress_callback(multi, 0, 100), on_stage=on_stage, progress_per_stage=True,
-                           overwrite=True, scheduler=scheduler, tile_m=strip_m,
-                           worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context))
+        result = core_call(run_audit, inputs, output_dir, AuditOptions(
+            trajectory=trajectory, standard=standard, params=params, reference=reference, render_maps=render_maps,
+            export_pdf=export_pdf if want_pdf else None, progress=progress_callback(multi, 0, 100), on_stage=on_stage,
+            progress_per_stage=True, overwrite=True, scheduler=scheduler, tile_m=strip_m,
+            worker=self.parameterAsBoolean(parameters, self.SEPARATE_PROCESS, context)))
         for msg in result.messages:
             feedback.pushInfo(msg)
         s = result.summary

@@ -50,7 +50,7 @@ class ExportOsmAlgorithm(UrbanGroundAlgorithm):
         path = self.parameterAsFile(parameters, self.INPUT, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         standard = STANDARD_IDS[self.parameterAsEnum(parameters, self.STANDARD, context)]
-        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90))
-        n = core_call(export_osm, layers, crs_wkt, out)
+        extracted = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90))
+        n = core_call(export_osm, extracted.layers, extracted.crs_wkt, out)
         feedback.pushInfo(self.tr(f"{n} features -> {out}"))
         return {self.OUTPUT: out, "FEATURE_COUNT": n}

@@ -106,8 +106,9 @@ class ExtractAccessibilityAlgorithm(UrbanGroundAlgorithm):
         standard = (self.parameterAsFile(parameters, self.STANDARD_FILE, context)
                     or STANDARD_IDS[self.parameterAsEnum(parameters, self.STANDARD, context)])
         strip_m, scheduler = read_strip_parameters(self, parameters, context, self.STRIP_WIDTH, self.SCHEDULER)
-        layers, std, crs_wkt = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90),
-                                         tile_m=strip_m, scheduler=scheduler)
+        extracted = core_call(extract_cloud_file, path, standard, progress=progress_callback(feedback, 0, 90),
+                              tile_m=strip_m, scheduler=scheduler)
+        layers, std, crs_wkt = extracted.layers, extracted.standard, extracted.crs_wkt
         feedback.pushInfo(self.tr(f"Standard: {std.name}"))
         crs = QgsCoordinateReferenceSystem.fromWkt(crs_wkt) if crs_wkt else QgsCoordinateReferenceSystem()
         results = {}

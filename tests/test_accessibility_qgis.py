@@ -137,7 +137,7 @@ def test_processing_extract_in_strips_gives_the_layers_of_one_piece(qgis_app, cl
 
     from urban_ground.core.features import extract_cloud_file
 
-    one, _, _ = extract_cloud_file(classified)
+    one = extract_cloud_file(classified).layers
     gpkg = tmp_path / "strips.gpkg"
     processing.run("urbanground:extractaccessibility", {
         "INPUT": classified, "STANDARD": 0, "OUTPUT_GPKG": str(gpkg), "STRIP_WIDTH": 8.0})

@@ -9,7 +9,7 @@ import laspy
 import numpy as np
 import pytest
 
-from urban_ground.core.audit import AUDIT_OUTPUTS, AUDIT_STAGES, run_audit
+from urban_ground.core.audit import AUDIT_OUTPUTS, AUDIT_STAGES, AuditOptions, check_output_dir, run_audit
 from urban_ground.core.errors import Cancelled, OutputError
 from urban_ground.core.report import REPORT_SECTIONS
 
@@ -43,8 +43,8 @@ def core_audit(small_scene, tmp_path_factory):
     scene, paths = small_scene
     out = tmp_path_factory.mktemp("audit") / "out"
     stages = []
-    result = run_audit([paths["scene"]], out, trajectory=paths["trajectory"], reference=paths["truth"],
-                       on_stage=stages.append)
+    result = run_audit([paths["scene"]], out, AuditOptions(trajectory=paths["trajectory"], reference=paths["truth"],
+                                                          on_stage=stages.append))
     return scene, paths, result, stages
 
 
@@ -78,7 +78,7 @@ def test_core_audit_refuses_to_overwrite_unless_asked(core_audit):
     _, paths, result, _ = core_audit
     before = {n: os.path.getmtime(os.path.join(result.output_dir, n)) for n in _outputs(result.output_dir)}
     with pytest.raises(OutputError, match="exists"):
-        run_audit([paths["scene"]], result.output_dir, trajectory=paths["trajectory"])
+        run_audit([paths["scene"]], result.output_dir, AuditOptions(trajectory=paths["trajectory"]))
     after = {n: os.path.getmtime(os.path.join(result.output_dir, n)) for n in _outputs(result.output_dir)}
     assert before == after
 
@@ -93,7 +93,7 @@ def test_cancel_at_any_stage_leaves_no_output(small_scene, tmp_path, stage):
             raise Cancelled("cancelled by the test")
 
     with pytest.raises(Cancelled):
-        run_audit([paths["scene"]], out, trajectory=paths["trajectory"], on_stage=on_stage)
+        run_audit([paths["scene"]], out, AuditOptions(trajectory=paths["trajectory"], on_stage=on_stage))
     assert _outputs(out) == []
 
 
@@ -107,7 +107,7 @@ def test_cancel_inside_classification_leaves_no_output(small_scene, tmp_path):
             raise Cancelled("cancelled by the test")
 
     with pytest.raises(Cancelled):
-        run_audit([paths["scene"]], tmp_path / "out", trajectory=paths["trajectory"], progress=progress)
+        run_audit([paths["scene"]], tmp_path / "out", AuditOptions(trajectory=paths["trajectory"], progress=progress))
     assert _outputs(tmp_path / "out") == []
 
 
@@ -177,8 +177,8 @@ def test_tiled_audit_matches_the_whole_scene(small_scene, tmp_path):
     _, paths = small_scene
     tiles = cut_tiles(paths["scene"], tmp_path / "tiles", n_tiles=3, overlap_m=2.0)
     assert len(tiles) == 3
-    whole = run_audit([paths["scene"]], tmp_path / "whole", trajectory=paths["trajectory"])
-    tiled = run_audit(tiles, tmp_path / "tiled", trajectory=paths["trajectory"])
+    whole = run_audit([paths["scene"]], tmp_path / "whole", AuditOptions(trajectory=paths["trajectory"]))
+    tiled = run_audit(tiles, tmp_path / "tiled", AuditOptions(trajectory=paths["trajectory"]))
     a, b = laspy.read(whole.paths["classified"]), laspy.read(tiled.paths["classified"])
     assert len(a.points) == len(b.points)  # every point once: none lost, none doubled
     assert tiled.summary["tiles"] == 3
@@ -191,8 +191,8 @@ def test_audit_in_strips_extracts_its_layers_in_strips_like_the_whole_scene(smal
     """A scan classified in strips has its layers extracted in strips (memory set by the
     strip) and joined at the borders: the staircases, ramps and curbs of the whole scan."""
     _, paths = small_scene
-    whole = run_audit([paths["scene"]], tmp_path / "whole", trajectory=paths["trajectory"])
-    strips = run_audit([paths["scene"]], tmp_path / "strips", trajectory=paths["trajectory"], tile_m=12.0)
+    whole = run_audit([paths["scene"]], tmp_path / "whole", AuditOptions(trajectory=paths["trajectory"]))
+    strips = run_audit([paths["scene"]], tmp_path / "strips", AuditOptions(trajectory=paths["trajectory"], tile_m=12.0))
     assert any(m.startswith("layers extracted in") for m in strips.messages), strips.messages
     assert not any(m.startswith("layers extracted in") for m in whole.messages)
     assert strips.summary["points"] == whole.summary["points"]
@@ -326,8 +326,6 @@ def test_audit_runs_as_a_step_of_a_model(qgis_app, small_scene, tmp_path):
 
 
 def test_staging_left_by_a_killed_run_is_removed_only_when_stale(tmp_path):
-    from urban_ground.core.audit import _check_output_dir
-
     out = tmp_path / "out"
     old, fresh = out / ".urban_ground_audit_old", out / ".urban_ground_audit_fresh"
     for d in (old, fresh):
@@ -335,5 +333,5 @@ def test_staging_left_by_a_killed_run_is_removed_only_when_stale(tmp_path):
         (d / "classified.laz").write_bytes(b"partial")
     two_days = 2 * 24 * 3600
     os.utime(old, (os.path.getatime(old) - two_days, os.path.getmtime(old) - two_days))
-    _check_output_dir(out, [], overwrite=False)
+    check_output_dir(out, [], overwrite=False)
     assert not old.exists() and fresh.exists()  # a live run's staging is never touched

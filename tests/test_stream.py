@@ -200,8 +200,10 @@ def test_layers_extracted_in_strips_are_the_layers_of_one_piece(whole_path):
     from urban_ground.core.features import extract_cloud_file
     from urban_ground.core.features.strips import extract_large
 
-    one, _, crs = extract_cloud_file(whole_path)
-    strips, _, crs_strips, n_strips = extract_large(whole_path, tile_m=8.0, overlap_m=3.9)
+    whole = extract_cloud_file(whole_path)
+    one, crs = whole.layers, whole.crs_wkt
+    cut = extract_large(whole_path, tile_m=8.0, overlap_m=3.9)
+    strips, crs_strips, n_strips = cut.layers, cut.crs_wkt, cut.strips
     assert n_strips >= 3 and crs_strips == crs
     for name in ("stairs", "steps", "ramps", "roads"):
         assert len(strips[name]) == len(one[name]), name

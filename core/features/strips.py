@@ -47,7 +47,8 @@ def extract_strip(strip_path, standard, origin, result_path, progress=None):
     """Extract the layers of one strip (in the local frame of *origin*) to *result_path*
     (a pickle). A strip without road or sidewalk gives no layers. Returns the path."""
     from ..io import read_cloud
-    from . import extract_features, load_standard
+    from .extract import extract_features
+    from .standards import load_standard
 
     cloud = read_cloud(strip_path, origin=origin)
     cls = np.asarray(cloud.las.classification)
@@ -348,14 +349,16 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
 
     Returns
     -------
-    (layers in the CRS frame, the Standard, the CRS as WKT or None, number of strips)
+    ExtractResult
+        The layers in the CRS frame, the Standard, the CRS as WKT (or None) and the
+        number of strips.
     """
     from ..executor import run_tasks
     from ..io import read_header
     from ..io.las import _header_crs_wkt, _local_origin
     from ..stream import _split, _strip_edges, default_strip_m
-    from . import load_standard, to_crs_frame
-    from .standards import STANDARD_IDS
+    from .extract import ExtractResult, to_crs_frame
+    from .standards import STANDARD_IDS, load_standard
 
     std = load_standard(standard)
     header = read_header(classified_path)
@@ -397,4 +400,4 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
     layers = stitch_layers(strip_layers, axis, lo_abs - origin[axis], tile_m, n_strips, std)
     if progress:
         progress(1.0)
-    return to_crs_frame(layers, origin), std, crs_wkt, len(strips)
+    return ExtractResult(layers=to_crs_frame(layers, origin), standard=std, crs_wkt=crs_wkt, strips=len(strips))
