@@ -93,7 +93,8 @@ def evaluate(predicted, reference, classes=EVALUATED):
     scores = []
     for i, c in enumerate(classes):
         tp = int(confusion[i, i])
-        scores.append(ClassScores(code=c, tp=tp, fp=int(confusion[:, i].sum() - tp), fn=int(confusion[i, :].sum() - tp)))
+        scores.append(ClassScores(code=c, tp=tp, fp=int(confusion[:, i].sum() - tp),
+                                  fn=int(confusion[i, :].sum() - tp)))
     return Evaluation(scores=scores, confusion=confusion, labels=labels, n_points=len(p))
 
 

@@ -195,7 +195,8 @@ def _table(rows, columns, empty="none found"):
 _CSS = """
 body{font-family:'DejaVu Sans',Arial,sans-serif;margin:2em auto;max-width:1100px;color:#222;line-height:1.4}
 h1{font-size:1.6em;margin-bottom:.2em} h2{border-bottom:2px solid #4a78b5;padding-bottom:.2em;margin-top:1.6em}
-table{border-collapse:collapse;margin:.6em 0;font-size:.88em} th,td{border:1px solid #bbb;padding:3px 7px;text-align:right}
+table{border-collapse:collapse;margin:.6em 0;font-size:.88em} th,td{border:1px solid #bbb;padding:3px 7px;\
+text-align:right}
 th{background:#e8eef7} td:first-child,th:first-child{text-align:left} tr.fail td{background:#fde2e0}
 .kpi{display:flex;flex-wrap:wrap;gap:.8em} .kpi div{background:#f1f4f9;border-radius:6px;padding:.6em 1em;min-width:9em}
 .kpi b{display:block;font-size:1.5em} figure{margin:1em 0} img{max-width:100%;border:1px solid #ccc}

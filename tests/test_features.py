@@ -471,7 +471,8 @@ def test_sidewalk_behind_a_row_of_cars_on_the_curb_and_a_bench_by_the_wall():
         (face_v(rng, bench_y[0], *bench_x, lambda x: 0 * x + zw(0, bench_y[0]) + 0.45,
                 lambda x: 0 * x + zw(0, bench_y[0]) + 0.9), C.OTHER),
         # stray points of a grate 6 cm above the walk
-        (np.column_stack([rng.uniform(20.0, 20.2, 6), rng.uniform(2.0, 2.2, 6), np.full(6, zw(0, 2.1) + 0.06)]), C.SIDEWALK),
+        (np.column_stack([rng.uniform(20.0, 20.2, 6), rng.uniform(2.0, 2.2, 6), np.full(6, zw(0, 2.1) + 0.06)]),
+         C.SIDEWALK),
     ]
     for a, b in cars:  # each car's side toward the scanner and its roof, 0.3-1.5 m up
         parts.append((face_v(rng, car_y[0], a, b, lambda x: 0 * x + 0.3, lambda x: 0 * x + 1.5), C.OTHER))

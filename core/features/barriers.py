@@ -35,7 +35,8 @@ def extract_barriers(layers, standard):
 
     def add(xy, reason, severity, layer, fid, value, limit, unit):
         out.append({"xy": np.asarray(xy, dtype=float), "reason": reason, "severity": severity,
-                    "source_layer": layer, "source_fid": int(fid), "value": None if value is None else round(float(value), 3),
+                    "source_layer": layer, "source_fid": int(fid),
+                    "value": None if value is None else round(float(value), 3),
                     "limit": None if limit is None else round(float(limit), 3), "unit": unit, "standard": standard.id})
 
     within = v("ramp_required_within_m")

@@ -196,7 +196,8 @@ def _curb_ramps(xyz, cls, curbs, standard, max_depth_m, section_step_m):
         n0 = ends[0][1]
         rec = {"geometry": poly, "kind": "curb_ramp", "running_slope_pct": round(100 * slope, 2),
                "cross_slope_pct": round(float(cross), 2), "length_m": round(run, 3), "width_m": round(width, 3),
-               "rise_m": round(rise, 3), "ascent_azimuth_deg": round(math.degrees(math.atan2(n0[0], n0[1])) % 360, 1) % 360.0,
+               "rise_m": round(rise, 3),
+               "ascent_azimuth_deg": round(math.degrees(math.atan2(n0[0], n0[1])) % 360, 1) % 360.0,
                "xy": samples[len(samples) // 2, :2], "curb_index": ci}
         out.append(_finish(rec, standard))
     return out
