@@ -122,12 +122,12 @@ class AccessibleRouteAlgorithm(UrbanGroundAlgorithm):
         results = {}
         for key, layer in self.SINK_LAYERS.items():
             gtype, fields = ROUTE_LAYERS[layer]
-            results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs, out[layer],
-                                        gtype)
-        res = out["result"]
-        if res["found"]:
-            feedback.pushInfo(self.tr("Route found: {0:.1f} m").format(res["length_m"]))
+            results[key] = sink_records(self, parameters, key, context, fields, WKB_TYPES[gtype], crs,
+                                        out.layers[layer], gtype)
+        res = out.result
+        if res.found:
+            feedback.pushInfo(self.tr("Route found: {0:.1f} m").format(res.length_m))
         else:
-            feedback.pushWarning(res["message"])
-        results.update({self.FOUND: int(res["found"]), self.LENGTH_M: res["length_m"], self.MESSAGE: res["message"]})
+            feedback.pushWarning(res.message)
+        results.update({self.FOUND: int(res.found), self.LENGTH_M: res.length_m, self.MESSAGE: res.message})
         return results

@@ -34,6 +34,7 @@ from ..progress import span
 from ..stream import default_strip_m, split_strips
 from .barriers import extract_barriers
 from .curbs import curb_wheelchair
+from .extract import ExtractResult, extract_features, to_crs_frame
 from .sidewalks import judge_sidewalk
 from .standards import STANDARD_IDS, load_standard
 
@@ -54,9 +55,6 @@ _ON_BORDER_M = 1e-6
 def extract_strip(strip_path, standard, origin, result_path, progress=None):
     """Extract the layers of one strip (in the local frame of *origin*) to *result_path*
     (a pickle). A strip without road or sidewalk gives no layers. Returns the path."""
-    # not at the top: the package's extract_cloud_file imports this module for extract_large
-    from . import extract_features
-
     cloud = read_cloud(strip_path, origin=origin)
     cls = np.asarray(cloud.las.classification)
     try:
@@ -352,9 +350,10 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
 
     Returns
     -------
-    (layers in the CRS frame, the Standard, the CRS as WKT or None, number of strips)
+    ExtractResult
+        The layers in the CRS frame, the Standard, the CRS as WKT (or None) and the
+        number of strips.
     """
-    from . import to_crs_frame  # not at the top: see extract_strip
 
     std = load_standard(standard)
     header = read_header(classified_path)
@@ -392,4 +391,4 @@ def extract_large(classified_path, standard="iso21542", tile_m=None, overlap_m=N
     layers = stitch_layers(strip_layers, edges.axis, edges.origin - origin[edges.axis], tile_m, edges.count, std)
     if progress:
         progress(1.0)
-    return to_crs_frame(layers, origin), std, crs_wkt, len(split.paths)
+    return ExtractResult(layers=to_crs_frame(layers, origin), standard=std, crs_wkt=crs_wkt, strips=len(split.paths))
