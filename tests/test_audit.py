@@ -303,9 +303,13 @@ def test_desktop_menu_toolbar_group_and_clean_unload(small_scene, tmp_path):
 def test_audit_runs_as_a_step_of_a_model(qgis_app, small_scene, tmp_path):
     """The model designer's way: the audit as a child algorithm fed by model inputs."""
     import processing
-    from qgis.core import (QgsProcessingModelAlgorithm, QgsProcessingModelChildAlgorithm,
-                           QgsProcessingModelChildParameterSource, QgsProcessingModelParameter,
-                           QgsProcessingParameterFile)
+    from qgis.core import (
+        QgsProcessingModelAlgorithm,
+        QgsProcessingModelChildAlgorithm,
+        QgsProcessingModelChildParameterSource,
+        QgsProcessingModelParameter,
+        QgsProcessingParameterFile,
+    )
 
     _, paths = small_scene
     model = QgsProcessingModelAlgorithm("audit one scan", "tests")

@@ -181,7 +181,7 @@ class Standard:
         """
         return self._get(key).clause
 
-    def note(self, key):
+    def threshold_note(self, key):
         """How a threshold was converted, derived or chosen.
 
         Parameters
