@@ -294,8 +294,8 @@ def _classify(inputs, classified_path, staging, opts, stages):
     for path, msgs in zip(inputs, tile_messages):
         messages += [f"{os.path.basename(path)}: {m}" for m in msgs]
     merged = merge_classified(tile_out, classified_path, progress=stages.part(0.9, 1.0))
-    messages.append(f"{merged['tiles']} tiles merged: {merged['points']} points, "
-                    f"{merged['duplicates']} duplicates from the overlaps dropped")
+    messages.append(f"{merged.tiles} tiles merged: {merged.points} points, "
+                    f"{merged.duplicates} duplicates from the overlaps dropped")
     shutil.rmtree(tile_dir)
     return messages, None
 

@@ -9,6 +9,7 @@ merged cloud, so a staircase or curb cut by a tile border comes out as one objec
 Complexity: O(N log N) for N points over all tiles (one sort of the point keys).
 """
 import copy
+import dataclasses
 import os
 
 import laspy
@@ -19,7 +20,23 @@ from .errors import InputError
 from .io import LAS_SUFFIXES
 from .io.atomic import atomic_output, check_output_path
 
-__all__ = ["find_tiles", "cut_tiles", "classify_tile", "merge_classified"]
+__all__ = ["find_tiles", "cut_tiles", "classify_tile", "merge_classified", "TileMerge"]
+
+
+@dataclasses.dataclass(frozen=True)
+class TileMerge:
+    """What :func:`merge_classified` wrote.
+
+    Attributes
+    ----------
+    points : int, points written (every distinct point once)
+    duplicates : int, copies dropped from the tiles' overlaps
+    tiles : int, tiles merged
+    """
+
+    points: int
+    duplicates: int
+    tiles: int
 
 #: two points closer than this in x, y and z (and equal in gps_time) are the same point
 _KEY_RESOLUTION_M = 0.001
@@ -165,7 +182,7 @@ def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
 
     Returns
     -------
-    dict: ``points`` written, ``duplicates`` dropped, ``tiles``.
+    TileMerge
 
     Notes
     -----
@@ -228,4 +245,4 @@ def merge_classified(tile_paths, output_path, overwrite=True, progress=None):
         out.write(tmp)
     if progress:
         progress(1.0)
-    return {"points": int(len(kept)), "duplicates": int(len(keys) - len(kept)), "tiles": len(tiles)}
+    return TileMerge(points=int(len(kept)), duplicates=int(len(keys) - len(kept)), tiles=len(tiles))

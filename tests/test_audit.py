@@ -134,8 +134,8 @@ def test_merge_keeps_each_point_once_from_the_tile_it_lies_deepest_in(tmp_path):
         tiles.append(str(path))
     stats = merge_classified(tiles, str(tmp_path / "merged.las"))
     merged = laspy.read(str(tmp_path / "merged.las"))
-    assert stats["points"] == 400 and len(merged.points) == 400
-    assert stats["duplicates"] == int(((x >= 8) & (x <= 12)).sum())
+    assert stats.points == 400 and len(merged.points) == 400
+    assert stats.duplicates == int(((x >= 8) & (x <= 12)).sum())
     order = np.argsort(np.asarray(merged.gps_time))
     mx = np.asarray(merged.x)[order]
     cls = np.asarray(merged.classification)[order]

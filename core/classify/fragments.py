@@ -51,7 +51,7 @@ def assign_fragments(cls, index, distance, max_distance_m, passes=3):
     return cls
 
 
-def walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
+def walk_fragments(xyz, labels, prelim, final, pairs, centroid, area_m2, frame, params):
     """Rejected horizontal fragments of one walking surface become sidewalk.
 
     Where the scan is sparse (a plaza 10-30 m from the vehicle) one surface breaks into
@@ -71,8 +71,8 @@ def walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     prelim, final : ndarray (R,) of str
         The geometric step's and topology's class of every region.
     pairs : ndarray (P, 2) int, adjacent regions
-    feat : dict
-        The geometric step's region features (``centroid`` (R, 3), ``area_m2`` (R,)).
+    centroid : ndarray (R, 3), every region's centroid
+    area_m2 : ndarray (R,), every region's plan area
     frame : tuple of ndarray or None
         (station, offset, ...) of every point along the trajectory.
     params : ClassifierParams
@@ -89,12 +89,12 @@ def walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, params):
     if not rejected.any() or not len(pairs):
         return final, 0
     member = rejected | (horizontal & (final == "sidewalk"))
-    z = feat["centroid"][:, 2]
+    z = centroid[:, 2]
     a, b = pairs[:, 0], pairs[:, 1]
     keep = member[a] & member[b] & (np.abs(z[a] - z[b]) < params.walk_fragment_level_m)
     graph = coo_matrix((np.ones(int(keep.sum())), (a[keep], b[keep])), shape=(n, n))
     _, comp = connected_components(graph, directed=False)
-    area = np.bincount(comp, weights=np.where(member, feat["area_m2"], 0.0), minlength=comp.max() + 1)
+    area = np.bincount(comp, weights=np.where(member, area_m2, 0.0), minlength=comp.max() + 1)
     has_walk = np.bincount(comp, weights=(member & (final == "sidewalk")).astype(float), minlength=comp.max() + 1) > 0
     ok_height, level, above = _height_above_road(xyz, labels, final, z, frame, n, params)
     big = area[comp] >= params.walk_fragment_min_area_m2

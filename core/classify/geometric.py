@@ -4,13 +4,38 @@ Each region gets one of: horizontal -> sidewalk or tread (by width); vertical ->
 riser-or-curb or high vertical element (by stretch-averaged height); else other
 (docs/method.md section 1).
 """
+import dataclasses
+
 import numpy as np
 from scipy import ndimage
 
 from .refine import in_plane_columns
 from .segmentation import region_planes
 
-__all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas"]
+__all__ = ["PRELIM", "tilt_deg", "stretch_heights", "narrow_regions", "geometric_classes", "region_areas",
+           "RegionFeatures"]
+
+
+@dataclasses.dataclass
+class RegionFeatures:
+    """What the geometric step measured of every region (R regions).
+
+    Attributes
+    ----------
+    normal : ndarray (R, 3), unit normal of the region's plane
+    tilt_deg : ndarray (R,), its tilt (Eq. 1)
+    height_m : ndarray (R,), mean height over short stretches (vertical regions; nan elsewhere)
+    count : ndarray (R,), points
+    centroid : ndarray (R, 3)
+    area_m2 : ndarray (R,), plan area
+    """
+
+    normal: np.ndarray
+    tilt_deg: np.ndarray
+    height_m: np.ndarray
+    count: np.ndarray
+    centroid: np.ndarray
+    area_m2: np.ndarray
 
 #: preliminary classes (strings keep the graph library readable)
 PRELIM = ("road", "sidewalk", "tread", "riser_or_curb", "hve", "other")
@@ -143,7 +168,7 @@ def geometric_classes(xyz, labels, params, fixed, spacing=None):
     Returns
     -------
     prelim : ndarray (R,) of str (one of PRELIM)
-    features : dict of per-region arrays (normal, tilt_deg, height_m, count, centroid, area_m2)
+    features : RegionFeatures
     """
     r = int(labels.max()) + 1
     centroid, normal, _, count = region_planes(xyz, labels, r)
@@ -162,8 +187,8 @@ def geometric_classes(xyz, labels, params, fixed, spacing=None):
     area = region_areas(xyz, labels, r, params.width_pixel_m, spacing if params.adapt_to_density else None)
     for rid, cls in fixed.items():
         prelim[rid] = cls
-    return prelim, {"normal": normal, "tilt_deg": tilt, "height_m": height, "count": count, "centroid": centroid,
-                    "area_m2": area}
+    return prelim, RegionFeatures(normal=normal, tilt_deg=tilt, height_m=height, count=count, centroid=centroid,
+                                  area_m2=area)
 
 
 def region_areas(xyz, labels, n_regions, pixel_m=0.1, spacing=None):

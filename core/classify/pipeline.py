@@ -96,7 +96,7 @@ class _Run:
     frame: tuple = None  # (station, offset, tangent) of every point along the trajectory
     curb_lines: object = None
     prelim: np.ndarray = None
-    feat: dict = None
+    feat: geometric.RegionFeatures = None
     pairs: np.ndarray = None
     final: np.ndarray = None
     cls: np.ndarray = None
@@ -341,15 +341,15 @@ def _topology(run):
         # region they missed (an occluded or low stretch) is a curb between road and sidewalk
         run.final, report = topology.verify(run.prelim, run.pairs,
                                             topology.load_library(params.graph_library or None),
-                                            area_m2=run.feat["area_m2"])
-        run.messages.append(f"topology: verified {report['verified']}, rejected {report['rejected']}, "
-                            f"{report.get('dropped_unconnected', 0)} elements not connected to the ground dropped")
+                                            area_m2=run.feat.area_m2)
+        run.messages.append(f"topology: verified {report.verified}, rejected {report.rejected}, "
+                            f"{report.dropped_unconnected} elements not connected to the ground dropped")
     else:
         run.final = geometry_only(run.prelim, run.pairs)
         run.messages.append("geometry only: topological verification skipped (paper's ablation, Fig. 16)")
     if params.walk_fragments:
-        run.final, n_frag = walk_fragments(run.xyz, run.labels, run.prelim, run.final, run.pairs, run.feat,
-                                           run.frame, params)
+        run.final, n_frag = walk_fragments(run.xyz, run.labels, run.prelim, run.final, run.pairs,
+                                           run.feat.centroid, run.feat.area_m2, run.frame, params)
         if n_frag:
             run.messages.append(f"walk fragments: {n_frag} small horizontal regions rejected as treads joined the "
                                 f"sidewalk they are part of")

@@ -5,6 +5,7 @@ adjacency graphs kept as data (``core/data/graph_library.json``); unverified one
 'other'. Then the ground elements not connected to the ground network (the component of
 the road) are dropped to 'other'. The library's graphs: docs/method.md section 1.
 """
+import dataclasses
 import json
 import os
 
@@ -14,7 +15,23 @@ from scipy.sparse import csgraph
 
 from ..errors import InputError
 
-__all__ = ["load_library", "verify", "GROUND_PRELIM"]
+__all__ = ["load_library", "verify", "drop_unconnected", "Verification", "GROUND_PRELIM"]
+
+
+@dataclasses.dataclass
+class Verification:
+    """What :func:`verify` decided, for the log.
+
+    Attributes
+    ----------
+    verified : dict str -> int, regions verified per class
+    rejected : dict str -> int, regions rejected per preliminary class
+    dropped_unconnected : int, ground elements not connected to the ground network
+    """
+
+    verified: dict = dataclasses.field(default_factory=dict)
+    rejected: dict = dataclasses.field(default_factory=dict)
+    dropped_unconnected: int = 0
 
 _LIBRARY = os.path.join(os.path.dirname(os.path.dirname(__file__)), "data", "graph_library.json")
 GROUND_PRELIM = ("road", "sidewalk", "curb", "tread", "riser", "ramp")
@@ -120,7 +137,7 @@ def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
     Returns
     -------
     final : ndarray (R,) of str among GROUND_PRELIM + ('other',)
-    report : dict, counts of verified and rejected elements
+    report : Verification, counts of verified, rejected and dropped elements
 
     Notes
     -----
@@ -131,7 +148,7 @@ def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
     nbrs = _neighbour_sets(r, pairs)
     aliases = library["neighbour_aliases"]
     final = prelim.copy()
-    report = {"verified": {}, "rejected": {}}
+    report = Verification()
     graphs = [g for g in library["graphs"] if g["class"] not in exclude]
     for rid in range(r):
         mine = [g for g in graphs if prelim[rid] in g["from"]]
@@ -147,10 +164,10 @@ def verify(prelim, pairs, library=None, exclude=(), area_m2=None):
         if match is None:
             final[rid] = library["fallback"].get(prelim[rid], "other")
             if final[rid] != prelim[rid]:
-                report["rejected"][prelim[rid]] = report["rejected"].get(prelim[rid], 0) + 1
+                report.rejected[prelim[rid]] = report.rejected.get(prelim[rid], 0) + 1
         else:
             final[rid] = match["class"]
-            report["verified"][match["class"]] = report["verified"].get(match["class"], 0) + 1
+            report.verified[match["class"]] = report.verified.get(match["class"], 0) + 1
     final = drop_unconnected(final, pairs, report)
     return final, report
 
@@ -165,7 +182,7 @@ def drop_unconnected(classes, pairs, report=None):
     classes : ndarray (R,) of str
     pairs : ndarray (E, 2)
         Adjacent regions.
-    report : dict, optional
+    report : Verification, optional
         Gets ``dropped_unconnected``.
 
     Returns
@@ -189,5 +206,5 @@ def drop_unconnected(classes, pairs, report=None):
     out = classes.copy()
     out[drop] = "other"
     if report is not None:
-        report["dropped_unconnected"] = int(drop.sum())
+        report.dropped_unconnected = int(drop.sum())
     return out

@@ -26,11 +26,11 @@ def test_walk_fragments_behind_a_curb_join_the_sidewalk():
     prelim = np.array(["road", "curb", "tread", "tread", "tread"], dtype=object)
     final = np.array(["road", "curb", "other", "other", "other"], dtype=object)
     pairs = np.array([[0, 1], [1, 2], [1, 3], [0, 3]])
-    feat = {"centroid": np.array([xyz[labels == r].mean(axis=0) for r in range(5)]),
-            "area_m2": np.array([60.0, 1.0, 0.75, 0.75, 0.75])}
+    centroid = np.array([xyz[labels == r].mean(axis=0) for r in range(5)])
+    area_m2 = np.array([60.0, 1.0, 0.75, 0.75, 0.75])
     frame = (xyz[:, 0], xyz[:, 1], np.tile([1.0, 0.0], (len(xyz), 1)))
-    out, n = walk_fragments(xyz, labels, prelim, final, pairs, feat, frame, ClassifierParams())
+    out, n = walk_fragments(xyz, labels, prelim, final, pairs, centroid, area_m2, frame, ClassifierParams())
     assert list(out) == ["road", "curb", "sidewalk", "other", "other"] and n == 1
-    off, n_off = walk_fragments(xyz, labels, prelim, final, pairs, feat, frame,
+    off, n_off = walk_fragments(xyz, labels, prelim, final, pairs, centroid, area_m2, frame,
                                  ClassifierParams(walk_fragment_behind_curb=False))
     assert list(off) == list(final) and n_off == 0
