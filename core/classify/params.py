@@ -140,6 +140,13 @@ class ClassifierParams:
         """A ground region lies under the trajectory when it has points this close (in plan) to a
         position's footprint (the paper: "the trajectory points are over a region").""",
         above=0, maximum=20, section="Sec. 3.1.5")
+    static_trajectory_max_m: float = _param(
+        2.0, "Extent of a static scanner position", "m",
+        """A trajectory whose positions all lie within this distance (in plan) of their first is one
+        scanner position (a static or stop-and-go scan, a scanner on a standing robot): nothing
+        was driven, so "under the trajectory" says nothing about the road, which is then found
+        from the scan alone (the log says so). A vehicle covers more than this within a second.""",
+        minimum=0, maximum=100, section="Sec. 3.1.5 (beyond the paper)")
     # --- 3.2 geometric classification -----------------------------------------------------------
     horizontal_max_tilt_deg: float = _param(
         15.0, "Largest tilt of a horizontal region", "deg", "Regions tilted less than this are horizontal.",

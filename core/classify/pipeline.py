@@ -310,11 +310,20 @@ def _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r):
     params, xyz, labels = run.params, run.xyz, run.labels
     if trajectory_xyz is not None and len(trajectory_xyz) >= 2:
         traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
-        ground = refine.regions_under_trajectory(xyz, labels, horizontal, trajectory_xyz, params.trajectory_radius_m)
-        if len(ground) == 0:
-            raise InputError(f"{run.source}: no horizontal surface lies under the trajectory: it is probably in "
-                             f"another CRS or belongs to another scan; check it, or run without a trajectory.")
-        return traj_xy, ground
+        extent = float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1)))
+        if extent <= params.static_trajectory_max_m:
+            # a scanner that stood still drove nowhere: its position is no hint of the road
+            run.messages.append(f"the trajectory is one scanner position (its positions lie within {extent:.1f} m): "
+                                f"a static scan, the road is found from the scan alone")
+        else:
+            ground = refine.regions_under_trajectory(xyz, labels, horizontal, trajectory_xyz,
+                                                     params.trajectory_radius_m)
+            if len(ground):
+                return traj_xy, ground
+            # the trajectory is a hint, not a requirement: a scanner carried along a sidewalk or
+            # mounted high has no ground region far enough below it
+            run.messages.append("no horizontal surface lies under the trajectory (the scanner did not drive on "
+                                "the road): the road is found from the scan alone")
     cand = np.flatnonzero(horizontal)
     if len(cand) == 0:
         raise InputError(f"{run.source} has no horizontal surface to take as the road; a street scan needs "
