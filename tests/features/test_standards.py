@@ -1,4 +1,5 @@
-"""The accessibility standard profiles and their loader (plain Python, no QGIS)."""
+"""Tests of core/features/standards.py: the accessibility standard profiles and their loader
+(plain Python, no QGIS)."""
 import copy
 import json
 import os

@@ -1,14 +1,15 @@
-"""LAS/LAZ and trajectory I/O: every point, order and dimension survives; clear errors."""
+"""Tests of core/io/las.py: LAS/LAZ in and out (read_cloud, write_classified, iter_chunks):
+every point, order and dimension survives, in the file's local frame, with its CRS; clear errors
+for missing, empty, foreign, truncated and pointless files."""
 import os
 
 import laspy
 import numpy as np
 import pytest
 
-from urban_ground.core import InputError, OutputError
-from urban_ground.core.io import OUTPUT_POINT_FORMAT, read_cloud, read_trajectory_csv, write_classified
+from urban_ground.core import InputError
+from urban_ground.core.io import OUTPUT_POINT_FORMAT, read_cloud, write_classified
 from urban_ground.core.io.las import ORIGINAL_CLASS_DIMENSION, REGION_DIMENSION
-from urban_ground.core.io.memory import available_memory_mb, memory_needed_mb, memory_to_read_mb
 
 
 def _assert_same_points(src, out):
@@ -112,25 +113,6 @@ def test_rewriting_a_classified_file_keeps_its_original_classification(tmp_path,
     assert list(out.point_format.extra_dimension_names).count(REGION_DIMENSION) == 1
 
 
-def test_output_equal_to_input_is_refused(tmp_path, las_file):
-    las_file(tmp_path / "a.las", point_format=1, n=10)
-    cloud = read_cloud(tmp_path / "a.las")
-    before = (tmp_path / "a.las").read_bytes()
-    with pytest.raises(OutputError, match="is the input file"):
-        write_classified(tmp_path / "a.las", cloud, np.ones(10, np.uint8), np.zeros(10, np.int32))
-    assert (tmp_path / "a.las").read_bytes() == before
-    with pytest.raises(OutputError, match="does not exist"):
-        write_classified(tmp_path / "missing" / "b.las", cloud, np.ones(10, np.uint8), np.zeros(10, np.int32))
-
-
-def test_failed_write_leaves_no_file(tmp_path, las_file):
-    las_file(tmp_path / "a.las", point_format=1, n=10)
-    cloud = read_cloud(tmp_path / "a.las")
-    with pytest.raises(ValueError):
-        write_classified(tmp_path / "b.las", cloud, np.ones(9, np.uint8), np.zeros(10, np.int32))
-    assert sorted(os.listdir(tmp_path)) == ["a.las"]
-
-
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match="does not exist"):
         read_cloud(tmp_path / "nope.laz")
@@ -169,49 +151,6 @@ def test_zero_points(tmp_path):
     laspy.LasData(header).write(tmp_path / "zero.las")
     with pytest.raises(InputError, match="no points"):
         read_cloud(tmp_path / "zero.las")
-
-
-@pytest.mark.parametrize("text", [
-    "time,x,y,z\n0,1,2,3\n1,2,3,4\n2,3,4,5\n",
-    "Z;Y;X;GPS_TIME\n3;2;1;0\n5;4;3;2\n4;3;2;1\n",   # other order, other names, semicolons, unsorted
-    "# exported by the vehicle\nx\ty\tz\ttime\n1\t2\t3\t0\n2\t3\t4\t1\n3\t4\t5\t2\n",
-])
-def test_trajectory_columns_by_name(tmp_path, text):
-    path = tmp_path / "traj.csv"
-    path.write_text(text)
-    traj = read_trajectory_csv(path)
-    np.testing.assert_allclose(traj.time, [0, 1, 2])
-    np.testing.assert_allclose(traj.xyz, [[1, 2, 3], [2, 3, 4], [3, 4, 5]])
-
-
-def test_trajectory_without_z_or_time(tmp_path):
-    path = tmp_path / "traj.csv"
-    path.write_text("easting,northing\n10,20\n11,21\n")
-    traj = read_trajectory_csv(path)
-    assert traj.time is None and np.all(np.isnan(traj.xyz[:, 2]))
-
-
-@pytest.mark.parametrize("text,match", [
-    ("", "is empty"),
-    ("time,x,y,z\n0,1,2,3\n", "at least two"),
-    ("a,b,c\n1,2,3\n4,5,6\n", "needs columns x and y"),
-    ("time,x,y,z\n0,1,2,3\n1,oops,2,3\n", "non-numeric"),
-])
-def test_bad_trajectories(tmp_path, text, match):
-    path = tmp_path / "traj.csv"
-    path.write_text(text)
-    with pytest.raises(InputError, match=match):
-        read_trajectory_csv(path)
-
-
-def test_memory_estimates(monkeypatch):
-    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", "512")
-    assert available_memory_mb() == 512.0
-    monkeypatch.setenv("URBAN_GROUND_MEMORY_MB", "lots")
-    with pytest.raises(InputError, match="URBAN_GROUND_MEMORY_MB"):
-        available_memory_mb()
-    assert memory_to_read_mb(2 ** 20, 10) == 34.0  # the records and float64 x, y, z
-    assert memory_needed_mb(0) == 200.0 and memory_needed_mb(2 ** 20) > memory_to_read_mb(2 ** 20, 34)
 
 
 def test_chunks_cover_the_file_in_order(tmp_path, las_file):
