@@ -33,22 +33,25 @@ class CurbRefinement:
     lines: object
 
 
-def pseudo_trajectory(road_xy):
-    """A straight line along the main axis of the road's points, end to end.
+def pseudo_trajectory(road_xy, along=None):
+    """A straight line through the road's points, end to end.
 
     Parameters
     ----------
     road_xy : ndarray (M, 2)
+    along : ndarray (2,), optional
+        The line's direction (unit vector); default: the main axis of *road_xy*.
 
     Returns
     -------
     ndarray (2, 2), the two ends.
     """
     centre = road_xy.mean(axis=0)
-    _, _, vt = np.linalg.svd(road_xy - centre, full_matrices=False)
-    axis = vt[0]
-    u = (road_xy - centre) @ axis
-    return np.array([centre + u.min() * axis, centre + u.max() * axis])
+    if along is None:
+        _, _, vt = np.linalg.svd(road_xy - centre, full_matrices=False)
+        along = vt[0]
+    u = (road_xy - centre) @ along
+    return np.array([centre + u.min() * along, centre + u.max() * along])
 
 
 def curb_profile_refinement(xyz, labels, ground_pts, road_regions, frame, params, nb, split_radius):

@@ -147,6 +147,20 @@ class ClassifierParams:
         was driven, so "under the trajectory" says nothing about the road, which is then found
         from the scan alone (the log says so). A vehicle covers more than this within a second.""",
         minimum=0, maximum=100, section="Sec. 3.1.5 (beyond the paper)")
+    street_axis_min_coherence: float = _param(
+        0.3, "Coherence of the curbs' direction", "",
+        """Without a driven trajectory the street's direction is taken from the ground's curb-like
+        height steps when they run this coherently one way (0: every way, 1: all one way;
+        core/classify/street_axis.py). Streets with curbs give 0.35-0.9, ground without curbs
+        about 0.1-0.2.""",
+        minimum=0, maximum=1, section="beyond the paper")
+    street_axis_max_disagreement_deg: float = _param(
+        10.0, "Largest angle between the road's axis and the curbs'", "deg",
+        """Without a driven trajectory the main axis of the road's points is the street's direction
+        unless the curbs run more than this far from it: on a long straight street the road's
+        axis is the more exact; the extent of a static or side-looking scan follows the
+        scanner's field of view instead.""",
+        minimum=0, maximum=90, section="beyond the paper")
     # --- 3.2 geometric classification -----------------------------------------------------------
     horizontal_max_tilt_deg: float = _param(
         15.0, "Largest tilt of a horizontal region", "deg", "Regions tilted less than this are horizontal.",

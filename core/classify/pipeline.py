@@ -41,6 +41,7 @@ from .params import ClassifierParams
 from .stair_corners import refine_stair_corners
 from .stair_faces import riser_tops
 from .stair_pass import find_stairs, unclaimed_stair_points
+from .street_axis import step_orientation, street_direction
 from .tree_pits import find_tree_pits
 from .walkable import treads_on_walkable_levels, walkable_levels
 
@@ -288,9 +289,7 @@ def _road_and_sidewalk(run, trajectory_xyz):
         road_regions = parts[np.argsort(-sizes)[:1]]
         run.messages.append(f"no trajectory: road = the largest part after the road-sidewalk split "
                             f"({int(sizes.max())} points)")
-        traj_xy = pseudo_trajectory(xyz[run.labels == road_regions[0], :2])
-        run.messages.append("no trajectory: assumed the vehicle drove along the main axis of that road part "
-                            "(a straight line); curved streets need a trajectory")
+        traj_xy = _street_line(run, xyz[run.labels == road_regions[0], :2], ground_pts)
     run.fixed = {int(r): "road" for r in road_regions}
     # the trajectory's frame (station, offset, direction) of every point, for curbs and ramps
     if params.curb_profiles or params.detect_ramps:
@@ -300,6 +299,23 @@ def _road_and_sidewalk(run, trajectory_xyz):
                                           run.split_radius)
         run.labels, run.fixed, run.curb_lines = refined.labels, refined.fixed, refined.lines
         run.messages.append(refined.message)
+
+
+def _street_line(run, road_xy, ground_pts):
+    """Without a driven trajectory: a straight line along the street through the road part."""
+    params = run.params
+    steps = step_orientation(run.xyz, ground_pts, min_step_m=params.min_curb_height_m)
+    along, source = street_direction(road_xy, steps, params.street_axis_min_coherence,
+                                     params.street_axis_max_disagreement_deg)
+    if source == "curbs":
+        azimuth = np.degrees(np.arctan2(along[1], along[0])) % 180
+        run.messages.append(f"no trajectory: the street runs along the curbs' height steps ({azimuth:.0f} deg from x, "
+                            f"coherence {steps.coherence:.2f}), not along the road part's main axis; assumed a "
+                            f"straight street")
+    else:
+        run.messages.append("no trajectory: assumed the vehicle drove along the main axis of that road part "
+                            "(a straight line); curved streets need a trajectory")
+    return pseudo_trajectory(road_xy, along)
 
 
 def _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r):

@@ -133,3 +133,34 @@ def test_a_trajectory_with_no_ground_under_it_is_a_hint_not_a_refusal(small_scen
     res = classify_points(cloud.xyz, low, ClassifierParams(topology=False))
     assert any("did not drive on the road" in m for m in res.messages), res.messages
     assert set(np.unique(res.classification)) >= {C.ROAD, C.SIDEWALK}
+
+
+def _static_fan_street(rng, spacing=0.05):
+    """Ground seen by a static scanner at (0, -6.5) on a sidewalk, looking across the street at
+    a slant: a fan of 25-75 degrees, 18 m deep, so the road's points stretch diagonally. The
+    street runs along x: road -4 < y < 3, a 12 cm curb at y = 3 and y = -4, sidewalks beyond."""
+    x, y = np.meshgrid(np.arange(-5, 20, spacing), np.arange(-6, 8, spacing), indexing="ij")
+    x, y = x.ravel(), y.ravel()
+    ang = np.degrees(np.arctan2(y + 6.5, x))
+    keep = (ang > 25) & (ang < 75) & (np.hypot(x, y + 6.5) < 18)
+    x, y = x[keep], y[keep]
+    side = (y > 3) | (y < -4)
+    truth = np.where(side, C.SIDEWALK, C.ROAD).astype(np.uint8)
+    faces = []
+    for y0 in (3.0, -4.0):
+        fx, fz = np.meshgrid(x[np.abs(y - y0) < spacing / 2], np.arange(0.01, 0.12, 0.02))
+        faces.append(np.column_stack([fx.ravel(), np.full(fx.size, y0), fz.ravel()]))
+    face = np.concatenate(faces)
+    xyz = np.concatenate([np.column_stack([x, y, np.where(side, 0.12, 0.0)]), face])
+    truth = np.concatenate([truth, np.full(len(face), C.CURB, np.uint8)])
+    return xyz + rng.normal(0, 0.003, xyz.shape), truth
+
+
+def test_without_a_trajectory_the_street_runs_along_its_curbs_not_along_the_scanners_fan():
+    """A static scan's ground is a fan: its main axis runs across the street at a slant, and
+    cross sections along it cut the curbs obliquely. The curbs' own direction is the street's."""
+    xyz, truth = _static_fan_street(np.random.default_rng(1))
+    res = classify_points(xyz, None)
+    assert any("along the curbs' height steps" in m for m in res.messages), res.messages
+    scores = {s.name: s.f1 for s in evaluate(res.classification, truth).scores}
+    assert scores["curb"] >= 92 and scores["road"] >= 99 and scores["sidewalk"] >= 99, scores
