@@ -128,15 +128,20 @@ def _print_counts(counts, n, seconds, output, how=""):
 
 
 def _cmd_evaluate(args):
-    from .core.metrics import evaluate_files, format_confusion, format_table
+    from .core.metrics import UNSCORED, evaluate_files, format_confusion, format_table
 
-    ev = evaluate_files(args.prediction, args.reference, args.reference_field)
+    unscored = () if args.score_all else UNSCORED
+    ev = evaluate_files(args.prediction, args.reference, args.reference_field, unscored=unscored)
     if args.json:
         print(json.dumps({"classes": ev.as_rows(), "confusion": ev.confusion.tolist(),
-                          "labels": list(ev.labels), "points": ev.n_points}, indent=1))
+                          "labels": list(ev.labels), "points": ev.n_points, "unscored_points": ev.n_unscored,
+                          "unscored_codes": list(unscored)}, indent=1))
     else:
+        left_out = (f", {ev.n_unscored} with reference code {'/'.join(map(str, unscored))} (not scored) left out"
+                    if unscored else "")
         print(format_table(ev, title=f"{os.path.basename(args.prediction)} against "
-                                     f"{os.path.basename(args.reference)} ({ev.n_points} points)", paper=True))
+                                     f"{os.path.basename(args.reference)} ({ev.n_points} points scored{left_out})",
+                           paper=True))
         print()
         print(format_confusion(ev))
     return 0
@@ -276,11 +281,15 @@ def _add_evaluate(sub):
     """The ``evaluate`` command and its arguments."""
     p = sub.add_parser("evaluate", help="precision, recall and F1 per class against a reference cloud",
                        description="Score a classified cloud against a reference with the same points "
-                                   "(paper Eqs. 2-4, layout of its Tables 5-9) and print a confusion matrix.")
+                                   "(paper Eqs. 2-4, layout of its Tables 5-9) and print a confusion matrix. "
+                                   "Points whose reference class is 0 (never classified: not labelled) are "
+                                   "left out of every count.")
     p.add_argument("prediction", help="classified LAS/LAZ")
     p.add_argument("--reference", required=True, help="reference LAS/LAZ with the same points in the same order")
     p.add_argument("--reference-field", default="classification",
                    help="dimension of the reference holding its classes (default classification)")
+    p.add_argument("--score-all", action="store_true",
+                   help="also score points whose reference class is 0 (they then count as 'other')")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_evaluate)
 

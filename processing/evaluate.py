@@ -42,7 +42,8 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
             "Scores a classified point cloud against a reference cloud with the same points in the same "
             "order: per class TP, FP, FN, precision, recall and F1 (Balado et al. 2018, Eqs. 2-4, the layout "
             "of its Tables 5-9), next to the paper's own figures, and a confusion matrix. The reference class "
-            "is read from 'classification' or from another dimension you name (for example 'label').\n\n"
+            "is read from 'classification' or from another dimension you name (for example 'label'). Points "
+            "whose reference class is 0 (never classified: not labelled) are left out of every count.\n\n"
             "Writes the table as a layer (no geometry; CSV when the output ends in .csv) and an HTML summary.")
 
     def initAlgorithm(self, config=None):
@@ -60,12 +61,14 @@ class EvaluateAlgorithm(UrbanGroundAlgorithm):
         self.addOutput(QgsProcessingOutputHtml(self.HTML, self.tr("Summary")))
 
     def processAlgorithm(self, parameters, context, feedback):
-        from ..core.metrics import PAPER_TABLE9, evaluate_files
+        from ..core.metrics import PAPER_TABLE9, UNSCORED, evaluate_files
 
         pred = self.parameterAsFile(parameters, self.PREDICTION, context)
         ref = self.parameterAsFile(parameters, self.REFERENCE, context)
         field = self.parameterAsString(parameters, self.REFERENCE_FIELD, context) or "classification"
-        ev = core_call(evaluate_files, pred, ref, field)
+        ev = core_call(evaluate_files, pred, ref, field, unscored=UNSCORED)
+        feedback.pushInfo(f"{ev.n_points} points scored, {ev.n_unscored} with reference class 0 (not labelled) "
+                          f"left out")
         fields = QgsFields()
         fields.append(QgsField("class", QVariant.String))
         for name in ("code", "TP", "FP", "FN"):
@@ -116,6 +119,7 @@ def _html(ev, rows, pred, ref, paper):
             f"<style>body{{font-family:sans-serif}} td,th{{border:1px solid #ccc;padding:3px 8px;text-align:right}}"
             f" table{{border-collapse:collapse;margin:1em 0}}</style></head><body>"
             f"<h1>Classification scores</h1><p>{html.escape(os.path.basename(pred))} against "
-            f"{html.escape(os.path.basename(ref))}, {ev.n_points} points.</p>"
+            f"{html.escape(os.path.basename(ref))}, {ev.n_points} points scored ({ev.n_unscored} with "
+            f"reference class 0, not labelled, left out).</p>"
             f"<table><tr>{head}</tr>{''.join(body)}</table><h2>Confusion matrix</h2><table>{conf}</table>"
             f"</body></html>")
