@@ -1,5 +1,6 @@
 """Real scans from ../shared/data (skipped when that folder is absent, as in a user's clone)."""
 import glob
+import json
 import os
 
 import laspy
@@ -29,3 +30,29 @@ def test_real_scan_round_trip(tmp_path, path):
             continue
         np.testing.assert_array_equal(np.asarray(out[name]), np.asarray(src[name]), err_msg=name)
     np.testing.assert_allclose(np.asarray(out.x), np.asarray(src.x), atol=1e-9)
+
+
+LABELLED = os.path.join(os.path.dirname(SHARED), "real_labelled")
+#: one hand-labelled scan (Zurich, 191 k points) with reference code 0 ("not scored") in it
+LABELLED_SCAN = os.path.join(LABELLED, "eth_clausiusstrasse", "eth_scan-00")
+
+
+@pytest.mark.realdata
+@pytest.mark.skipif(not os.path.exists(os.path.join(LABELLED_SCAN, "reference.laz")),
+                    reason="../shared/data/real_labelled is not present")
+def test_labelled_scan_scored_end_to_end_leaves_out_code_0(tmp_path, cli):
+    """classify then evaluate, as a user would: the points of reference code 0 are in no count
+    (what the scores are is bench/realdata.py's business, not this test's)."""
+    out = tmp_path / "pred.laz"
+    res = cli("classify", os.path.join(LABELLED_SCAN, "scene.laz"), "--output", out)
+    assert res.returncode == 0, res.stderr
+    res = cli("evaluate", out, "--reference", os.path.join(LABELLED_SCAN, "reference.laz"), "--json")
+    assert res.returncode == 0, res.stderr
+    scored = json.loads(res.stdout)
+    ref = np.asarray(laspy.read(os.path.join(LABELLED_SCAN, "reference.laz")).classification)
+    n_zero = int(np.sum(ref == 0))
+    assert n_zero > 0
+    assert scored["unscored_points"] == n_zero and scored["points"] == len(ref) - n_zero
+    assert int(np.sum(scored["confusion"])) == scored["points"]
+    res = cli("evaluate", out, "--reference", os.path.join(LABELLED_SCAN, "reference.laz"), "--json", "--score-all")
+    assert json.loads(res.stdout)["points"] == len(ref)
