@@ -26,11 +26,12 @@ from .. import classes as C
 from ..errors import InputError
 from ..io.atomic import atomic_output, check_output_path
 from ..io.trajectory import Trajectory, write_trajectory_csv
+from .grammar import PLACE_KINDS, build_random_layout, scan_layout
 from .scanner import ScannerConfig, scan
 from .scenes import SCENE_KINDS, build_layout
 
-__all__ = ["SCENE_KINDS", "ScannerConfig", "SyntheticScene", "generate_scene", "write_scene",
-           "DEFAULT_CRS_EPSG", "DEFAULT_ORIGIN"]
+__all__ = ["SCENE_KINDS", "PLACE_KINDS", "ScannerConfig", "SyntheticScene", "generate_scene",
+           "generate_random_scene", "assemble_scene", "write_scene", "DEFAULT_CRS_EPSG", "DEFAULT_ORIGIN"]
 
 #: ETRS89 / UTM zone 29N, where the paper's scans were taken (Galicia)
 DEFAULT_CRS_EPSG = 25829
@@ -122,13 +123,81 @@ def generate_scene(kind="street", seed=1, length_m=100.0, scanner=None, origin=D
         raise InputError(f"Scene length {length_m} m is out of range; give 20 to 2000 m.")
     rng = np.random.default_rng(seed)
     layout = build_layout(kind, rng, length_m)
-    vertices, triangles, labels, objects = layout.mesh.arrays()
+    vertices, triangles = layout.mesh.arrays()[:2]
     if progress:
         progress(0.05)
     hits = scan(vertices, triangles, layout.path_xyz, scanner or ScannerConfig(), rng=rng,
                 start_time_s=float(rng.uniform(3.0e5, 5.0e5)),
                 progress=(lambda f: progress(0.05 + 0.9 * f)) if progress else None)
 
+    record = {"length_m": float(length_m), "scanner": dataclasses.asdict(scanner or ScannerConfig())}
+    scene = assemble_scene(kind, seed, layout, hits, rng, origin, crs_epsg, azimuth_deg, record)
+    if progress:
+        progress(1.0)
+    return scene
+
+
+def generate_random_scene(seed, place=None, origin=DEFAULT_ORIGIN, crs_epsg=DEFAULT_CRS_EPSG, azimuth_deg=None,
+                          progress=None):
+    """Draw a place from the layout grammar (:mod:`.grammar`), scan and place it.
+
+    Everything is drawn from *seed*: the kind of place (one of :data:`PLACE_KINDS`), its
+    cross-section, stairs, ramps and furniture, the scanner (vehicle, backpack, trolley,
+    standing), its density and path, the azimuth. ``scene.kind`` is the kind of place;
+    ``objects["scene"]`` keeps ``place_params`` (what was drawn) and ``scan`` (the plan, with
+    ``trajectory_delivered``: False where the survey would come without its trajectory).
+
+    Parameters
+    ----------
+    seed : int
+    place : str, optional
+        Force the kind of place; the seed still draws everything else.
+    origin, crs_epsg, azimuth_deg, progress
+        As in :func:`generate_scene`.
+
+    Returns
+    -------
+    SyntheticScene
+    """
+    if place is not None and place not in PLACE_KINDS:
+        raise InputError(f"Unknown kind of place '{place}'; choose one of: {', '.join(PLACE_KINDS)}.")
+    rng = np.random.default_rng(seed)
+    drawn = build_random_layout(rng, place)
+    if progress:
+        progress(0.05)
+    hits = scan_layout(drawn, rng, progress=(lambda f: progress(0.05 + 0.9 * f)) if progress else None)
+    record = {"length_m": float(drawn.layout.length_m), "scanner": dataclasses.asdict(drawn.plan.config),
+              "grammar": "random", "place": drawn.layout.kind, "place_params": drawn.params,
+              "scan": drawn.plan.record()}
+    scene = assemble_scene(drawn.layout.kind, seed, drawn.layout, hits, rng, origin, crs_epsg, azimuth_deg, record)
+    if progress:
+        progress(1.0)
+    return scene
+
+
+def assemble_scene(kind, seed, layout, hits, rng, origin, crs_epsg, azimuth_deg, record):
+    """Place a scanned layout in the world and label its points (the last step of every generator).
+
+    Parameters
+    ----------
+    kind : str
+        The scene's kind (a fixed kind or a kind of place of the layout grammar).
+    seed : int
+    layout : Layout
+    hits : ScanHits
+    rng : numpy.random.Generator
+        Draws the azimuth when *azimuth_deg* is None (after the scan's draws).
+    origin : (float, float, float)
+    crs_epsg : int
+    azimuth_deg : float or None
+    record : dict
+        ``length_m`` and ``scanner`` of ``objects["scene"]``, then any further keys (kept in order).
+
+    Returns
+    -------
+    SyntheticScene
+    """
+    labels, objects = layout.mesh.arrays()[2:]
     if azimuth_deg is None:
         azimuth_deg = float(rng.uniform(0.0, 360.0))
     # scene +x points to the compass azimuth; rotation about the scene origin
@@ -159,13 +228,12 @@ def generate_scene(kind="street", seed=1, length_m=100.0, scanner=None, origin=D
         trajectory_xyz=place(hits.trajectory_xyz), objects=objs, crs_epsg=int(crs_epsg),
         origin=tuple(float(v) for v in origin), azimuth_deg=float(azimuth_deg))
     scene.objects["scene"] = {
-        "kind": kind, "seed": int(seed), "length_m": float(length_m), "crs": f"EPSG:{crs_epsg}",
+        "kind": kind, "seed": int(seed), "length_m": record["length_m"], "crs": f"EPSG:{crs_epsg}",
         "origin": list(scene.origin), "street_azimuth_deg": scene.azimuth_deg,
         "n_points": scene.n_points, "class_counts": scene.class_counts(),
-        "scanner": dataclasses.asdict(scanner or ScannerConfig()),
+        "scanner": record["scanner"],
     }
-    if progress:
-        progress(1.0)
+    scene.objects["scene"].update({k: v for k, v in record.items() if k not in ("length_m", "scanner")})
     return scene
 
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..geometry import resample_polyline
 
-__all__ = ["ScannerConfig", "ScanHits", "scan"]
+__all__ = ["ScannerConfig", "ScanHits", "scan", "scan_heads", "scan_static"]
 
 
 @dataclasses.dataclass
@@ -154,17 +154,9 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
     -------
     ScanHits
     """
-    import open3d as o3d  # a large native library, loaded only when a scene is generated
-
     config = config or ScannerConfig()
     rng = np.random.default_rng() if rng is None else rng
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
-                        o3d.core.Tensor(triangles.astype(np.uint32)))
-
-    def cast(rays):
-        return scene.cast_rays(o3d.core.Tensor(rays))
-
+    cast = _raycaster(vertices, triangles)
     spacing = config.speed_mps / config.line_rate_hz
     stations, pos, tangent = resample_polyline(path_xyz, spacing)
     times = start_time_s + stations / config.speed_mps
@@ -187,9 +179,114 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
             done += _cast_profiles(cast, pos[sl], lat[sl], times[sl], theta, head, config, rng, chunks)
             if progress is not None:
                 progress(done / total)
+    return _collect(chunks, times, pos)
+
+
+def _raycaster(vertices, triangles):
+    """A function casting rays (R, 6) float32 against the mesh (open3d's ``cast_rays`` answer)."""
+    import open3d as o3d  # a large native library, loaded only when a scene is generated
+
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)),
+                        o3d.core.Tensor(triangles.astype(np.uint32)))
+
+    def cast(rays):
+        return scene.cast_rays(o3d.core.Tensor(rays))
+
+    return cast
+
+
+def _collect(chunks, times, pos):
+    """The returns of *chunks* in acquisition order, as in real files, with the scanner positions."""
     cat = {k: np.concatenate(v) for k, v in chunks.items()}
-    order = np.argsort(cat["time"], kind="stable")  # points in acquisition order, as in real files
+    order = np.argsort(cat["time"], kind="stable")
     return ScanHits(xyz=cat["xyz"][order], triangle=cat["tri"][order], gps_time=cat["time"][order],
                     range_m=cat["range"][order], incidence_cos=cat["cos"][order],
                     scan_angle_deg=cat["angle"][order], head=cat["head"][order],
                     trajectory_time=times, trajectory_xyz=pos)
+
+
+def scan_heads(vertices, triangles, path_xyz, config, heads, theta_range_deg=(-180.0, 180.0), rng=None,
+               start_time_s=0.0, batch_rays=2_000_000, progress=None):
+    """Scan a mesh from profile scanners moving along *path_xyz*: any number of heads, any sector.
+
+    The general form of :func:`scan` (which is two heads in an "X", full circle): a single
+    side-looking line scanner is ``heads=((1, 0.0),)`` with a sector on one side; a trolley
+    or backpack is a path at walking speed (``config.speed_mps``) on the pavement.
+
+    Parameters
+    ----------
+    vertices : ndarray (V, 3) float64
+    triangles : ndarray (T, 3) int
+    path_xyz : ndarray (K, 3)
+        Polyline of scanner positions, scene frame.
+    config : ScannerConfig
+    heads : sequence of (int, float)
+        Head number (1, 2, ...) and yaw of its scanning plane from the cross-track plane, degrees.
+    theta_range_deg : (float, float)
+        Pulse angles from straight down (0) through the right side (+90), degrees, [lo, hi).
+    rng, start_time_s, batch_rays, progress
+        As in :func:`scan`.
+
+    Returns
+    -------
+    ScanHits
+    """
+    rng = np.random.default_rng() if rng is None else rng
+    cast = _raycaster(vertices, triangles)
+    spacing = config.speed_mps / config.line_rate_hz
+    stations, pos, tangent = resample_polyline(path_xyz, spacing)
+    times = start_time_s + stations / config.speed_mps
+    theta = np.radians(np.arange(theta_range_deg[0], theta_range_deg[1], config.angular_step_deg))
+    right = np.column_stack([tangent[:, 1], -tangent[:, 0]])
+    chunks = {k: [] for k in ("xyz", "tri", "time", "range", "cos", "angle", "head")}
+    profiles_per_batch = max(1, batch_rays // len(theta))
+    total = len(heads) * len(pos)
+    done = 0
+    for head, yaw_deg in heads:
+        yaw = np.radians(yaw_deg)
+        lat = right * np.cos(yaw) + tangent * np.sin(yaw)
+        for start in range(0, len(pos), profiles_per_batch):
+            sl = slice(start, start + profiles_per_batch)
+            done += _cast_profiles(cast, pos[sl], lat[sl], times[sl], theta, head, config, rng, chunks)
+            if progress is not None:
+                progress(done / total)
+    return _collect(chunks, times, pos)
+
+
+def scan_static(vertices, triangles, position, config, azimuth_step_deg, rng=None, start_time_s=0.0,
+                batch_rays=2_000_000, progress=None):
+    """Scan a mesh from one standing scanner (a tripod, a robot that stopped): a full-circle
+    profile turned about the vertical through half a turn, as terrestrial scanners do.
+
+    Parameters
+    ----------
+    vertices : ndarray (V, 3) float64
+    triangles : ndarray (T, 3) int
+    position : (3,) scanner position, scene frame
+    config : ScannerConfig
+        ``angular_step_deg`` is the step within a profile; ``line_rate_hz`` the profiles per second.
+    azimuth_step_deg : float
+        Turn between two profiles, degrees.
+    rng, start_time_s, batch_rays, progress
+        As in :func:`scan`.
+
+    Returns
+    -------
+    ScanHits, with a trajectory of one position (M = 1).
+    """
+    rng = np.random.default_rng() if rng is None else rng
+    cast = _raycaster(vertices, triangles)
+    phi = np.radians(np.arange(0.0, 180.0, azimuth_step_deg))
+    lat = np.column_stack([np.cos(phi), np.sin(phi)])
+    pos = np.broadcast_to(np.asarray(position, dtype=np.float64), (len(phi), 3))
+    times = start_time_s + np.arange(len(phi)) / config.line_rate_hz
+    theta = np.radians(np.arange(-180.0, 180.0, config.angular_step_deg))
+    chunks = {k: [] for k in ("xyz", "tri", "time", "range", "cos", "angle", "head")}
+    per_batch = max(1, batch_rays // len(theta))
+    for start in range(0, len(phi), per_batch):
+        sl = slice(start, start + per_batch)
+        _cast_profiles(cast, pos[sl], lat[sl], times[sl], theta, 1, config, rng, chunks)
+        if progress is not None:
+            progress(min(1.0, (start + per_batch) / len(phi)))
+    return _collect(chunks, times[:1], np.asarray(position, dtype=np.float64).reshape(1, 3))

@@ -18,7 +18,7 @@ import numpy as np
 from .. import classes as C
 from .mesh import Frame, SceneMesh
 
-__all__ = ["SCENE_KINDS", "Layout", "build_layout"]
+__all__ = ["SCENE_KINDS", "Layout", "StreetBuilder", "build_layout", "free_interval", "OTHER_BOX"]
 
 #: kind -> one-line description (the generator's --type choices)
 SCENE_KINDS = {
@@ -35,7 +35,7 @@ SCENE_KINDS = {
 
 _STEP = 0.2  # m, grid step of ground surfaces along the street
 #: every face of a box labelled "other" (furniture, cars, railings)
-_OTHER_BOX = {face: C.OTHER for face in ("top", "bottom", "front", "back", "right", "left")}
+OTHER_BOX = {face: C.OTHER for face in ("top", "bottom", "front", "back", "right", "left")}
 
 
 @dataclasses.dataclass
@@ -49,7 +49,7 @@ class Layout:
     kind: str
 
 
-class _Street:
+class StreetBuilder:
     """Builds one street scene; all lengths in metres."""
 
     def __init__(self, rng, length_m, kind):
@@ -373,7 +373,7 @@ class _Street:
 
     def add_railing(self, frame, u_range, v_range, z_bottom, z_top, object_id):
         """A handrail 0.9 m above a flight rising from *z_bottom* to *z_top*, on posts."""
-        faces = _OTHER_BOX
+        faces = OTHER_BOX
         n_posts = max(2, int(np.ceil((u_range[1] - u_range[0]) / 1.2)) + 1)
         for u in np.linspace(u_range[0], u_range[1] - 0.05, n_posts):
             frac = (u - u_range[0]) / max(u_range[1] - u_range[0], 1e-6)
@@ -442,9 +442,9 @@ class _Street:
             return
         z = float(self.z_road(x, y))
         f = Frame((x, y), (1, 0))
-        self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), _OTHER_BOX, oid)
+        self.mesh.add_box(f, (-length / 2, length / 2), (-width / 2, width / 2), (z + 0.3, z + 1.0), OTHER_BOX, oid)
         self.mesh.add_box(f, (-length / 4, length / 4), (-width / 2 + 0.1, width / 2 - 0.1), (z + 1.0, z + 1.5),
-                          _OTHER_BOX, oid)
+                          OTHER_BOX, oid)
         for du in (-length / 2 + 0.7, length / 2 - 0.7):
             for dv in (-width / 2 + 0.1, width / 2 - 0.1):
                 wheel = o3d.geometry.TriangleMesh.create_cylinder(radius=0.32, height=0.2, resolution=12)
@@ -460,13 +460,13 @@ class _Street:
         self.mesh.add_open3d(pole, C.OTHER, oid, (xy[0], xy[1], z + 2.0))
         sign = Frame(xy, (1, 0))
         self.mesh.add_box(sign, (-0.3, 0.3), (0.07, 0.1), (z + 2.6, z + 3.2),
-                          _OTHER_BOX, oid)
+                          OTHER_BOX, oid)
         self.objects["obstacles"].append({"id": oid, "what": "pole", "side": s, "xy": xy.tolist()})
 
     def add_bench(self, s, x, d):
         oid, z, _ = self._anchor(s, x, d)
         f = self.frame(s, x, d, "x")
-        faces = _OTHER_BOX
+        faces = OTHER_BOX
         self.mesh.add_box(f, (0.0, 1.8), (-0.22, 0.22), (z + 0.42, z + 0.47), faces, oid)  # seat
         for u in (0.1, 1.6):
             self.mesh.add_box(f, (u, u + 0.1), (-0.2, 0.2), (z, z + 0.42), faces, oid)
@@ -608,7 +608,7 @@ def _setup_sides(st, rng, kind):
     return xc, cw
 
 
-def _place(st, s, length, lo=0.1, hi=0.9, tries=50):
+def free_interval(st, s, length, lo=0.1, hi=0.9, tries=50):
     """A free x interval of *length* on side *s*, or None."""
     if hi * st.L - length <= lo * st.L:
         return None
@@ -625,30 +625,30 @@ def _add_kind_features(st, rng, kind):
     recesses = {1: [], -1: []}
     if kind == "slope":  # the garden first: it is what this kind is for
         garden_len = min(25.0, 0.4 * st.L)
-        x0 = _place(st, 1, garden_len)
+        x0 = free_interval(st, 1, garden_len)
         if x0 is not None:
             st.add_garden_slope(1, x0, x0 + garden_len, float(rng.uniform(0.8, 1.8)), int(rng.integers(6, 12)))
             recesses[1].append((x0, x0 + garden_len, 4.0))
     if kind in ("street", "slope", "lowcurb"):
         n = int(rng.integers(3, 7))
-        x0 = _place(st, 1, 2.5)
+        x0 = free_interval(st, 1, 2.5)
         if x0 is not None:
             recesses[1].append(st.add_entrance_stair(1, x0, float(rng.uniform(1.5, 2.5)), n, protrude_steps=0))
         n = int(rng.integers(3, 6))
-        x0 = _place(st, -1, 2.5)
+        x0 = free_interval(st, -1, 2.5)
         if x0 is not None:
             recesses[-1].append(st.add_entrance_stair(-1, x0, float(rng.uniform(1.5, 2.5)), n,
                                                       protrude_steps=int(rng.integers(1, min(n, 3) + 1))))
     if kind == "street":
-        x0 = _place(st, 1, 6.0)
+        x0 = free_interval(st, 1, 6.0)
         if x0 is not None:
             recesses[1].append(st.add_l_stair(1, x0, 1.4, int(rng.integers(3, 6)), int(rng.integers(3, 7))))
         rise = float(rng.uniform(0.35, 0.6))
         slope = float(rng.uniform(0.05, 0.08))
-        x0 = _place(st, -1, rise / slope + 14.0, lo=0.15, hi=0.95)
+        x0 = free_interval(st, -1, rise / slope + 14.0, lo=0.15, hi=0.95)
         if x0 is not None:
             st.add_terrace(-1, x0 + rise / slope, 10.0, 2.2, rise, slope)
-        x0 = _place(st, 1, 3.0)
+        x0 = free_interval(st, 1, 3.0)
         if x0 is not None:
             st.narrow_sidewalk(1, x0, x0 + 3.0, st.side[1]["width"] - float(rng.uniform(0.9, 1.4)))
     if kind == "plaza":
@@ -670,12 +670,12 @@ def _add_furniture(st, rng):
         for x in np.arange(float(rng.uniform(5, 15)), st.L - 2, 20.0):
             if st.free(s, x - 0.3, x + 0.3, margin=0.2):
                 st.add_pole(s, float(x), 0.4)
-        xb = _place(st, s, 2.0)
+        xb = free_interval(st, s, 2.0)
         if xb is not None and sidewalk_w >= 3.0:
             st.add_bench(s, xb, sidewalk_w - 0.7)
             st.reserve(s, xb, xb + 1.8)
         for _ in range(int(rng.integers(1, 4))):
-            xp = _place(st, s, 0.5)
+            xp = free_interval(st, s, 0.5)
             if xp is not None:
                 st.add_pedestrian(s, xp, float(rng.uniform(0.8, sidewalk_w - 0.6)))
 
@@ -721,7 +721,7 @@ def build_layout(kind="street", rng=None, length_m=100.0):
     if length_m < 20:
         raise ValueError(f"length_m must be >= 20, got {length_m}")
     rng = np.random.default_rng() if rng is None else rng
-    st = _Street(rng, length_m, kind)
+    st = StreetBuilder(rng, length_m, kind)
     if kind == "slope":
         st.grade = float(rng.uniform(0.04, 0.07))
     xc, cw = _setup_sides(st, rng, kind)
