@@ -244,6 +244,8 @@ def main():
         run_fixed(QUICK if args.quick else SCENES, work, args.json)
         return
     seeds = _seeds_from(args)
+    if not seeds:
+        ap.error("no seed left to score (all given seeds are in TUNED_SEEDS)")
     print(f"seeds: {','.join(map(str, seeds))}   (repeat: bench/accuracy.py --seeds {','.join(map(str, seeds))})")
     sys.stdout.flush()
     run_fresh(seeds, work, args.json or DEFAULT_FRESH_JSON)
