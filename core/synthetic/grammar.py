@@ -149,7 +149,7 @@ def _walk_plan(rng):
 
 def _static_plan(rng):
     """A standing scanner: the same angular step in elevation and azimuth."""
-    density = _log_uniform(rng, 300.0, 2500.0)
+    density = _log_uniform(rng, 300.0, 2000.0)
     step = float(np.degrees(np.sqrt(1.0 / density) / _R_REF))
     platform = "robot" if rng.random() < 0.5 else "tripod"
     config = ScannerConfig(speed_mps=0.0, line_rate_hz=50.0, angular_step_deg=step, head_yaw_deg=0.0,
