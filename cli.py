@@ -36,14 +36,17 @@ class _Progress:
 
 
 def _cmd_sample(args):
-    from .core.synthetic import ScannerConfig, generate_scene, write_scene
+    from .core.synthetic import ScannerConfig, generate_random_scene, generate_scene, write_scene
 
-    scanner = ScannerConfig(angular_step_deg=args.angular_step_deg)
-    scene = generate_scene(args.type, seed=args.seed, length_m=args.length_m, scanner=scanner,
-                           progress=_Progress("scanning"))
+    if args.type == "random":  # the layout grammar draws place, length and scanner from the seed
+        scene = generate_random_scene(args.seed, place=args.place, progress=_Progress("scanning"))
+    else:
+        scanner = ScannerConfig(angular_step_deg=args.angular_step_deg)
+        scene = generate_scene(args.type, seed=args.seed, length_m=args.length_m, scanner=scanner,
+                               progress=_Progress("scanning"))
     paths = write_scene(scene, args.output_dir)
     counts = scene.class_counts()
-    print(f"Sample scene '{args.type}' (seed {args.seed}): {scene.n_points} points, "
+    print(f"Sample scene '{scene.kind}' (seed {args.seed}): {scene.n_points} points, "
           f"{len(scene.objects['stairs'])} staircases, {len(scene.objects['ramps'])} ramps, "
           f"{len(scene.objects['curbs'])} curbs")
     for name, n in sorted(counts.items(), key=lambda kv: -kv[1]):
@@ -228,13 +231,19 @@ def _cmd_tile(args):
 
 def _add_sample(sub):
     """The ``sample`` command and its arguments."""
+    from .core.synthetic.grammar import PLACE_KINDS
     from .core.synthetic.scenes import SCENE_KINDS
 
     p = sub.add_parser("sample", help="generate a synthetic MLS street scene with ground truth",
                        description="Generate a synthetic mobile-laser-scan street scene: scene.laz, "
                                    "trajectory.csv, truth.laz (true classes) and objects.json.")
-    p.add_argument("--type", default="street", choices=sorted(SCENE_KINDS),
-                   help="scene kind: " + "; ".join(f"{k}: {v}" for k, v in SCENE_KINDS.items()))
+    p.add_argument("--type", default="street", choices=sorted(SCENE_KINDS) + ["random"],
+                   help="scene kind: " + "; ".join(f"{k}: {v}" for k, v in SCENE_KINDS.items())
+                        + "; random: a place drawn by the layout grammar from the seed (kind of place, "
+                          "cross-section, scanner, density, length; --length-m and --angular-step-deg unused)")
+    p.add_argument("--place", choices=sorted(PLACE_KINDS),
+                   help="with --type random: force the kind of place: "
+                        + "; ".join(f"{k}: {v}" for k, v in PLACE_KINDS.items()))
     p.add_argument("--seed", type=int, default=1, help="random seed (same seed, same scene; default 1)")
     p.add_argument("--length-m", type=float, default=100.0,
                    help="street length in metres, 20-2000 (default 100: about 1.3 M points)")
