@@ -23,6 +23,7 @@ import dataclasses
 import numpy as np
 
 from .. import classes as C
+from .mesh import Frame
 from .scanner import ScannerConfig, scan_heads, scan_static
 from .scenes import Layout, StreetBuilder, free_interval
 
@@ -161,7 +162,7 @@ def _static_plan(rng):
 
 def _length_for(rng, plan, lo, hi):
     """A street length that gives the plan about 0.5-1.1 M points (bounded by *lo*, *hi*)."""
-    target = float(rng.uniform(0.5e6, 1.1e6))
+    target = float(rng.uniform(0.4e6, 0.9e6))
     span = plan.theta_range_deg[1] - plan.theta_range_deg[0]
     hit_fraction = 0.5 if span >= 360.0 else 0.8
     per_m = len(plan.heads) * span / plan.config.angular_step_deg * plan.config.line_rate_hz / plan.config.speed_mps
@@ -171,7 +172,18 @@ def _length_for(rng, plan, lo, hi):
 # -- the place builder -----------------------------------------------------------------------------
 class PlaceBuilder(StreetBuilder):
     """A :class:`StreetBuilder` with the parts the fixed kinds do not have: pavement without
-    curbs, a far carriageway beyond a median, and a random cross-section."""
+    curbs, a level change across it by a stair, a far carriageway beyond a median, and a
+    random cross-section."""
+
+    #: a level change: the ground from station ``level_x`` on stands ``level_rise`` higher
+    level_x = None
+    level_rise = 0.0
+
+    def z_edge(self, x):
+        z = super().z_edge(x)
+        if self.level_x is None:
+            return z
+        return z + self.level_rise * (np.asarray(x, dtype=np.float64) >= self.level_x)
 
     def draw_cross_section(self, widths=(1.5, 6.0), heights=(0.03, 0.20), road=(5.5, 12.0)):
         """Road width, grade, camber, cross slope; each side's curb height, width, facade height."""
@@ -211,26 +223,54 @@ class PlaceBuilder(StreetBuilder):
                               "purpose": purpose})
         self.reserve(s, x0 - flare, x1 + flare)
 
-    def add_open_ground(self, label_what="pedestrian area"):
-        """Pavement without road or curbs: the middle strip and both sides, all sidewalk."""
+    def add_open_ground(self, x_range=None, label_what="pedestrian area"):
+        """Pavement without road or curbs over stations *x_range* (default the whole length): the
+        middle strip and both sides, all sidewalk."""
+        x0, x1 = x_range or (0.0, self.L)
         hw = self.Wr / 2
         mid = self.new_id()
-        self.mesh.add_heightfield(lambda u, v: np.stack([u, v], -1), self.z_road, (0.0, self.L), (-hw, hw),
+        self.mesh.add_heightfield(lambda u, v: np.stack([u, v], -1), self.z_road, (x0, x1), (-hw, hw),
                                   _STEP, C.SIDEWALK, mid)
         self.objects["sidewalks"].append({"id": mid, "side": 0, "what": label_what, "width_m": self.Wr,
                                           "min_width_m": self.Wr,
-                                          "footprint": [[0, -hw], [self.L, -hw], [self.L, hw], [0, hw]]})
+                                              "footprint": [[x0, -hw], [x1, -hw], [x1, hw], [x0, hw]]})
         for s in (1, -1):
             sd = self.side[s]
             sid = self.new_id()
             sd["sidewalk_id"] = sid
             self.mesh.add_heightfield(lambda u, v, s=s: self.xy(s, u, v),
                                       lambda X, Y, s=s: self.z_sidewalk(s, X, s * Y - self.Wr / 2),
-                                      (0.0, self.L), (0.0, sd["width"]), _STEP, C.SIDEWALK, sid)
+                                      (x0, x1), (0.0, sd["width"]), _STEP, C.SIDEWALK, sid)
             self.objects["sidewalks"].append({
                 "id": sid, "side": s, "what": label_what, "width_m": sd["width"], "min_width_m": sd["width"],
-                "footprint": self.xy(s, np.array([0, self.L, self.L, 0]),
+                "footprint": self.xy(s, np.array([x0, x1, x1, x0]),
                                      np.array([0, 0, sd["width"], sd["width"]])).tolist()})
+
+    def add_level_change(self, x0, n_risers, riser_m, tread_m):
+        """A stair across the whole pavement at station *x0*, ascending along +x to ground that
+        goes on higher (sidewalk, docs/method.md section 2.3); the ground is built before and
+        after it (:meth:`add_open_ground`), and later surfaces follow the new level."""
+        sid = self.new_id()
+        v0, v1 = -(self.Wr / 2 + self.side[-1]["width"]), self.Wr / 2 + self.side[1]["width"]
+        z_base = float(self.z_road(x0, 0.0))
+        f = Frame(np.array([x0, 0.0]), (1, 0))
+        risers, treads, z_top, end = self.add_flight(f, 0.0, z_base, n_risers, riser_m, tread_m, (v0, v1), 0.0, sid)
+        self.add_open_ground((0.0, x0))
+        # the upper ground meets the top riser's edge and goes on with the street's grade
+        self.level_rise = z_top - float(self.z_edge(x0 + end))
+        self.level_x = x0 + end
+        self.add_open_ground((x0 + end, self.L))
+        for s in (1, -1):
+            self.reserve(s, x0 - 1.0, x0 + end + 1.0)
+        self.objects["stairs"].append({
+            "id": sid, "kind": "level_change", "side": 0, "step_count": int(n_risers), "base_z_m": z_base,
+            "riser_heights_m": [float(r) for r in risers], "tread_depths_m": [float(t) for t in treads],
+            "riser_height_mean_m": float(np.mean(risers)),
+            "tread_depth_mean_m": float(np.mean(treads)) if len(treads) else None,
+            "width_m": float(v1 - v0), "total_rise_m": float(np.sum(risers)),
+            "ascent_azimuth_deg": f.azimuth_deg(), "bottom_riser_coplanar_with_wall": False,
+            "footprint": f.to_scene(np.array([0.0, end, end, 0.0]), np.array([v0, v0, v1, v1])).tolist()})
+        return end
 
     def add_curb_line(self, y, z_low, z_high, toward, label_id, height_m, side):
         """A straight curb along x at *y*: face from *z_low* (callable of x) up to *z_high*, bevel
@@ -282,13 +322,13 @@ class PlaceBuilder(StreetBuilder):
                            self.new_id())
         return (y_m + y_f) / 2
 
-    def add_side_features(self, s, protruding=True, l_stair=True, terrace=True):
-        """Entrance stairs, maybe an L-shaped stair and a terrace with a ramp on side *s*; returns
-        the facade recesses (x0, x1, depth)."""
+    def add_side_features(self, s, protruding=True, l_stair=True, terrace=True, entrances=(0, 3)):
+        """Entrance stairs (their number drawn from *entrances*, [lo, hi)), maybe an L-shaped
+        stair and a terrace with a ramp on side *s*; returns the facade recesses (x0, x1, depth)."""
         rng = self.rng
         width = self.side[s]["width"]
         recesses = []
-        for _ in range(int(rng.integers(0, 3))):
+        for _ in range(int(rng.integers(*entrances))):
             n = int(rng.integers(2, 9))
             w = float(rng.uniform(1.2, 2.5))
             x0 = free_interval(self, s, w + 0.5)
@@ -368,19 +408,25 @@ def _pedestrian_area(rng):
     st.Wr = float(rng.uniform(6.0, 18.0))
     st.grade, st.camber, st.cross = float(rng.uniform(0.0, 0.03)), 0.0, 0.0
     for s in (1, -1):
-        st.side[s] = {"H": 0.0, "width": float(rng.uniform(2.0, 5.5)), "lowered": [],
+        st.side[s] = {"H": 0.0, "width": float(rng.uniform(2.5, 6.0)), "lowered": [],
                       "facade_h": float(rng.uniform(6.0, 18.0))}
-    st.add_open_ground()
+    level = rng.random() < 0.5
+    if level:  # a flight of 2-12 steps across the whole area, far from the walker where it is wide
+        n = int(rng.integers(2, 13))
+        st.add_level_change(float(rng.uniform(0.25, 0.6) * st.L), n, float(rng.uniform(0.12, 0.17)),
+                            float(rng.uniform(0.30, 0.40)))
+    else:
+        st.add_open_ground()
     recesses = {1: [], -1: []}
-    plaza = rng.random() < 0.6
+    plaza = rng.random() < 0.6 and not level  # the plaza's terrace runs the whole length: one level
     if plaza:
         w = float(rng.uniform(4.0, 10.0))
         x0 = float(rng.uniform(0.3, 0.6) * st.L)
         st.add_plaza(1, x0, x0 + w, float(rng.uniform(3.0, 10.0)), float(rng.uniform(0.5, 1.6)),
                      int(rng.integers(3, 11)))
     else:
-        recesses[1] = st.add_side_features(1)
-    recesses[-1] = st.add_side_features(-1)
+        recesses[1] = st.add_side_features(1, entrances=(1, 4))
+    recesses[-1] = st.add_side_features(-1, entrances=(1, 4))
     if not st.objects["stairs"]:  # the kind is for stairs: one at least
         x0 = free_interval(st, -1, 3.0)
         if x0 is not None:
@@ -398,7 +444,7 @@ def _pedestrian_area(rng):
         if not (plaza and s == 1):
             st.add_furniture(s)
     params = {"area_width_m": st.Wr + st.side[1]["width"] + st.side[-1]["width"], "grade_pct": 100 * st.grade,
-              "plaza_stair": bool(plaza), "path_amplitude_m": amp}
+              "plaza_stair": bool(plaza), "level_change": bool(level), "path_amplitude_m": amp}
     return st, path, plan, params
 
 

@@ -124,3 +124,20 @@ def test_same_seed_same_scene_other_seed_other_scene():
 def test_unknown_kind_of_place():
     with pytest.raises(InputError, match="Unknown kind of place"):
         generate_random_scene(1, place="moon")
+
+
+def test_a_level_change_crosses_a_pedestrian_area_to_higher_sidewalk():
+    """Seed 37's pedestrian area rises by a stair across its whole width; the ground goes on
+    higher beyond it and is sidewalk on both levels (docs/method.md section 2.3)."""
+    scene = generate_random_scene(37, azimuth_deg=90.0)
+    stair = next(s for s in scene.objects["stairs"] if s["kind"] == "level_change")
+    xyz = _local(scene)
+    fp = np.asarray(stair["footprint"])[:, :2] - np.asarray(scene.origin)[:2]
+    x0, x1 = fp[:, 0].min(), fp[:, 0].max()
+    on = (xyz[:, 0] > x0 + 0.05) & (xyz[:, 0] < x1 - 0.05) & (np.abs(xyz[:, 1]) < 3.0)
+    assert np.isin(scene.truth[on], (C.TREAD, C.RISER)).mean() > 0.95
+    sw = scene.truth == C.SIDEWALK
+    below = sw & (xyz[:, 0] > x0 - 1.0) & (xyz[:, 0] < x0 - 0.2) & (np.abs(xyz[:, 1]) < 3.0)
+    above = sw & (xyz[:, 0] > x1 + 0.2) & (xyz[:, 0] < x1 + 1.0) & (np.abs(xyz[:, 1]) < 3.0)
+    rise = np.median(xyz[above, 2]) - np.median(xyz[below, 2])
+    assert rise == pytest.approx(stair["total_rise_m"], abs=0.06)
