@@ -223,9 +223,9 @@ class PlaceBuilder(StreetBuilder):
                               "purpose": purpose})
         self.reserve(s, x0 - flare, x1 + flare)
 
-    def add_open_ground(self, x_range=None, label_what="pedestrian area"):
+    def add_open_ground(self, x_range=None, side_x1=None, label_what="pedestrian area"):
         """Pavement without road or curbs over stations *x_range* (default the whole length): the
-        middle strip and both sides, all sidewalk."""
+        middle strip and both sides, all sidewalk; *side_x1* {side: x} ends a side earlier."""
         x0, x1 = x_range or (0.0, self.L)
         hw = self.Wr / 2
         mid = self.new_id()
@@ -233,35 +233,43 @@ class PlaceBuilder(StreetBuilder):
                                   _STEP, C.SIDEWALK, mid)
         self.objects["sidewalks"].append({"id": mid, "side": 0, "what": label_what, "width_m": self.Wr,
                                           "min_width_m": self.Wr,
-                                              "footprint": [[x0, -hw], [x1, -hw], [x1, hw], [x0, hw]]})
+                                          "footprint": [[x0, -hw], [x1, -hw], [x1, hw], [x0, hw]]})
         for s in (1, -1):
             sd = self.side[s]
             sid = self.new_id()
             sd["sidewalk_id"] = sid
+            xe = (side_x1 or {}).get(s, x1)
             self.mesh.add_heightfield(lambda u, v, s=s: self.xy(s, u, v),
                                       lambda X, Y, s=s: self.z_sidewalk(s, X, s * Y - self.Wr / 2),
-                                      (x0, x1), (0.0, sd["width"]), _STEP, C.SIDEWALK, sid)
+                                      (x0, xe), (0.0, sd["width"]), _STEP, C.SIDEWALK, sid)
             self.objects["sidewalks"].append({
                 "id": sid, "side": s, "what": label_what, "width_m": sd["width"], "min_width_m": sd["width"],
-                "footprint": self.xy(s, np.array([x0, x1, x1, x0]),
+                "footprint": self.xy(s, np.array([x0, xe, xe, x0]),
                                      np.array([0, 0, sd["width"], sd["width"]])).tolist()})
 
-    def add_level_change(self, x0, n_risers, riser_m, tread_m):
-        """A stair across the whole pavement at station *x0*, ascending along +x to ground that
-        goes on higher (sidewalk, docs/method.md section 2.3); the ground is built before and
-        after it (:meth:`add_open_ground`), and later surfaces follow the new level."""
+    def add_level_change(self, x0, n_risers, riser_m, tread_m, ramp_slope=None):
+        """A stair across the pavement at station *x0*, ascending along +x to ground that goes on
+        higher (sidewalk, docs/method.md section 2.3), with a ramp beside it in side -1's margin
+        when *ramp_slope* is given and the ramp fits; the ground is built before and after it
+        (:meth:`add_open_ground`), and later surfaces follow the new level. Returns the run (m)."""
         sid = self.new_id()
-        v0, v1 = -(self.Wr / 2 + self.side[-1]["width"]), self.Wr / 2 + self.side[1]["width"]
+        ramp_len = n_risers * riser_m / ramp_slope if ramp_slope else 0.0
+        ramp = ramp_slope is not None and x0 + (n_risers - 1) * tread_m - ramp_len > 2.0
+        v0 = -self.Wr / 2 if ramp else -(self.Wr / 2 + self.side[-1]["width"])
+        v1 = self.Wr / 2 + self.side[1]["width"]
         z_base = float(self.z_road(x0, 0.0))
         f = Frame(np.array([x0, 0.0]), (1, 0))
         risers, treads, z_top, end = self.add_flight(f, 0.0, z_base, n_risers, riser_m, tread_m, (v0, v1), 0.0, sid)
-        self.add_open_ground((0.0, x0))
+        x_r0 = x0 + end - ramp_len
+        self.add_open_ground((0.0, x0), side_x1={-1: x_r0} if ramp else None)
+        if ramp:
+            self.add_level_ramp(x_r0, x0 + end, z_top)
         # the upper ground meets the top riser's edge and goes on with the street's grade
         self.level_rise = z_top - float(self.z_edge(x0 + end))
         self.level_x = x0 + end
         self.add_open_ground((x0 + end, self.L))
         for s in (1, -1):
-            self.reserve(s, x0 - 1.0, x0 + end + 1.0)
+            self.reserve(s, (x_r0 if ramp and s == -1 else x0) - 1.0, x0 + end + 1.0)
         self.objects["stairs"].append({
             "id": sid, "kind": "level_change", "side": 0, "step_count": int(n_risers), "base_z_m": z_base,
             "riser_heights_m": [float(r) for r in risers], "tread_depths_m": [float(t) for t in treads],
@@ -271,6 +279,29 @@ class PlaceBuilder(StreetBuilder):
             "ascent_azimuth_deg": f.azimuth_deg(), "bottom_riser_coplanar_with_wall": False,
             "footprint": f.to_scene(np.array([0.0, end, end, 0.0]), np.array([v0, v0, v1, v1])).tolist()})
         return end
+
+    def add_level_ramp(self, x_r0, x_r1, z_top):
+        """A ramp in side -1's margin from the lower ground at station *x_r0* up to *z_top* at
+        *x_r1*, its side face toward the area (other, docs/method.md section 2.3)."""
+        rid = self.new_id()
+        width = self.side[-1]["width"]
+        z_r0 = float(self.z_edge(x_r0))
+        slope = (z_top - z_r0) / (x_r1 - x_r0)
+
+        def z_ramp(X, Y):
+            return z_r0 + (X - x_r0) * slope
+
+        self.mesh.add_heightfield(lambda u, v: self.xy(-1, u, v), z_ramp, (x_r0, x_r1), (0.0, width), 0.1,
+                                  C.RAMP, rid)
+        xs = np.linspace(x_r0, x_r1, max(2, int(np.ceil((x_r1 - x_r0) / 0.25)) + 1))
+        edge = self.xy(-1, xs, 0.0)
+        self.mesh.add_wall(np.column_stack([edge, self.z_edge(xs) - 0.05]),
+                           np.column_stack([edge, z_ramp(edge[:, 0], edge[:, 1])]), C.OTHER, rid)
+        self.objects["ramps"].append({
+            "id": rid, "kind": "ramp", "side": -1, "running_slope_pct": 100 * slope, "rise_m": z_top - z_r0,
+            "length_m": x_r1 - x_r0, "width_m": width, "cross_slope_pct": 0.0,
+            "ascent_azimuth_deg": Frame(np.zeros(2), (1, 0)).azimuth_deg(),
+            "footprint": self.xy(-1, np.array([x_r0, x_r1, x_r1, x_r0]), np.array([0, 0, width, width])).tolist()})
 
     def add_curb_line(self, y, z_low, z_high, toward, label_id, height_m, side):
         """A straight curb along x at *y*: face from *z_low* (callable of x) up to *z_high*, bevel
@@ -413,8 +444,9 @@ def _pedestrian_area(rng):
     level = rng.random() < 0.5
     if level:  # a flight of 2-12 steps across the whole area, far from the walker where it is wide
         n = int(rng.integers(2, 13))
-        st.add_level_change(float(rng.uniform(0.25, 0.6) * st.L), n, float(rng.uniform(0.12, 0.17)),
-                            float(rng.uniform(0.30, 0.40)))
+        x0, riser, tread = float(rng.uniform(0.25, 0.6) * st.L), float(rng.uniform(0.12, 0.17)), float(
+            rng.uniform(0.30, 0.40))
+        st.add_level_change(x0, n, riser, tread, float(rng.uniform(0.05, 0.08)) if rng.random() < 0.6 else None)
     else:
         st.add_open_ground()
     recesses = {1: [], -1: []}
