@@ -178,6 +178,8 @@ class PlaceBuilder(StreetBuilder):
     #: a level change: the ground from station ``level_x`` on stands ``level_rise`` higher
     level_x = None
     level_rise = 0.0
+    #: cars park along side -1's curb: the vehicle drives in the lane beside them
+    parked_right = False
 
     def z_edge(self, x):
         z = super().z_edge(x)
@@ -412,6 +414,7 @@ class PlaceBuilder(StreetBuilder):
         """Parked cars along side *s*'s curb, none across a lowered stretch."""
         rng = self.rng
         y = s * (self.Wr / 2 - 1.1) if y is None else y
+        self.parked_right = self.parked_right or s == -1
         x = float(rng.uniform(2.0, 8.0))
         while x < self.L - 5.0:
             blocked = any(x - 0.1 < lw["x1"] + lw["flare"] + 0.5 and x + 4.7 > lw["x0"] - lw["flare"] - 0.5
@@ -420,8 +423,10 @@ class PlaceBuilder(StreetBuilder):
             x += float(rng.uniform(5.5, 12.0))
 
     def drive_path(self, height, y=None):
-        """The vehicle's path: the right-hand lane unless *y* is given."""
-        y = -self.Wr / 4 if y is None else y
+        """The vehicle's path: the right-hand lane (beside a parking lane on the right, the lane
+        next to it, as :meth:`StreetBuilder.path`) unless *y* is given."""
+        if y is None:
+            y = -self.Wr / 2 + 3.0 if self.parked_right else -self.Wr / 4
         x = np.linspace(0.0, self.L, 50)
         return np.column_stack([x, np.full_like(x, y), self.z_road(x, y) + height])
 

@@ -141,3 +141,18 @@ def test_a_level_change_crosses_a_pedestrian_area_to_higher_sidewalk():
     above = sw & (xyz[:, 0] > x1 + 0.2) & (xyz[:, 0] < x1 + 1.0) & (np.abs(xyz[:, 1]) < 3.0)
     rise = np.median(xyz[above, 2]) - np.median(xyz[below, 2])
     assert rise == pytest.approx(stair["total_rise_m"], abs=0.06)
+
+
+def test_the_vehicle_drives_beside_the_parked_cars():
+    """No scanner position inside a parked car, in any driven place of 40 seeds (layouts only)."""
+    checked = 0
+    for seed in range(40):
+        drawn = build_random_layout(np.random.default_rng(seed))
+        if drawn.plan.mode != "drive":
+            continue
+        path = drawn.layout.path_xyz
+        for car in (o for o in drawn.layout.objects["obstacles"] if o["what"] == "car"):
+            near = np.abs(path[:, 0] - car["xy"][0]) < 2.5
+            checked += near.any()
+            assert np.all(np.abs(path[near, 1] - car["xy"][1]) > 1.0), (seed, car)
+    assert checked
