@@ -10,8 +10,8 @@ left out of the figures. Each seed lays out a place of the layout grammar
 (``core.synthetic.generate_random_scene``: pedestrian area, dual carriageway, a street scanned
 from its sidewalk, an ordinary street with random cross-section, density and scanner), drawn
 so that every kind of place gets its share of the seeds. Every scene is classified as a user
-would: scene.laz and trajectory.csv, or no trajectory where the survey has none (a single
-standing position is no trajectory either). Reported: F1 per class over all points (pooled),
+would: scene.laz and trajectory.csv (a standing scanner's is its one position), or no
+trajectory where the survey has none. Reported: F1 per class over all points (pooled),
 the spread of each class's F1 across the scenes that have it (min / median / max), and F1 per
 kind of place; a scene the classifier refuses counts as every point unclassified.
 
@@ -93,7 +93,7 @@ def _classify_as_a_user(scene, paths):
         try:
             traj = read_trajectory_csv(paths["trajectory"]).local(cloud.origin)
             given = f"trajectory.csv ({len(traj)} positions)"
-        except InputError as exc:  # one standing position is refused as a trajectory
+        except InputError as exc:  # a trajectory file the reader refuses: run as without one
             given = f"none ({exc})"
     t0 = time.perf_counter()
     try:

@@ -26,7 +26,7 @@ def trajectory_from_source(source, feedback=None):
     Raises
     ------
     urban_ground.core.errors.InputError
-        The layer is neither points nor lines, or holds fewer than two positions.
+        The layer is neither points nor lines, or holds no position (one is a static scan's).
     """
     import numpy as np
 
@@ -54,9 +54,9 @@ def trajectory_from_source(source, feedback=None):
             z = vertex.z() if has_z else float("nan")
             t = vertex.m() if has_m and geom_type == QgsWkbTypes.GeometryType.LineGeometry else t_attr
             rows.append((float("nan") if t is None else t, vertex.x(), vertex.y(), z))
-    if len(rows) < 2:
-        raise InputError(f"Trajectory layer '{source.sourceName()}' has {len(rows)} position(s); "
-                         f"it needs at least two.")
+    if not rows:
+        raise InputError(f"Trajectory layer '{source.sourceName()}' has no position; give the scanner's "
+                         f"positions (one point for a static scan), or run without a trajectory.")
     table = np.asarray(rows, dtype=np.float64)
     time = table[:, 0] if np.all(np.isfinite(table[:, 0])) else None
     if time is not None:

@@ -152,7 +152,7 @@ def trajectory_text(draw):
 
 
 def fuzz_trajectory(text):
-    """read_trajectory_csv: at least two finite positions, sorted by time, or InputError."""
+    """read_trajectory_csv: at least one finite position, sorted by time, or InputError."""
     from urban_ground.core.io import read_trajectory_csv
 
     path = _tmp("fuzz_trajectory.csv", text.encode("utf-8", "surrogatepass") if isinstance(text, str) else text)
@@ -160,7 +160,7 @@ def fuzz_trajectory(text):
         traj = read_trajectory_csv(path)
     except InputError:
         return "refused"
-    assert len(traj) >= 2 and np.all(np.isfinite(traj.xyz[:, :2]))
+    assert len(traj) >= 1 and np.all(np.isfinite(traj.xyz[:, :2]))
     if traj.time is not None:
         assert np.all(np.isfinite(traj.time)) and np.all(np.diff(traj.time) >= 0)
     return "read"

@@ -324,7 +324,7 @@ def _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r):
     Returns (the trajectory's x-y or None, the ground regions).
     """
     params, xyz, labels = run.params, run.xyz, run.labels
-    if trajectory_xyz is not None and len(trajectory_xyz) >= 2:
+    if trajectory_xyz is not None and len(trajectory_xyz) >= 1:
         traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
         extent = float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1)))
         if extent <= params.static_trajectory_max_m:

@@ -86,8 +86,9 @@ def read_trajectory_csv(path):
     Raises
     ------
     InputError
-        Missing file, no header, missing x/y columns, non-numeric values, or fewer than
-        two positions.
+        Missing file, no header, missing x/y columns, non-numeric values, or no position.
+        One position is a static scan's (the scanner's place): it is read, and the
+        classifier takes it as such.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -108,8 +109,9 @@ def read_trajectory_csv(path):
         rows = list(csv.reader(io.StringIO("\n".join(lines)), delimiter=delimiter))
     columns = _find_columns(rows[0], path)
     body = rows[1:]
-    if len(body) < 2:
-        raise InputError(f"Trajectory '{path}' has {len(body)} position(s); it needs at least two.")
+    if len(body) < 1:
+        raise InputError(f"Trajectory '{path}' has no position; give one row per position (one for a "
+                         f"static scan's scanner), or run without a trajectory.")
     try:
         table = np.array([[float(row[i]) for i in columns.values()] for row in body], dtype=np.float64)
     except (ValueError, IndexError) as exc:

@@ -29,7 +29,7 @@ def test_trajectory_without_z_or_time(tmp_path):
 
 @pytest.mark.parametrize("text,match", [
     ("", "is empty"),
-    ("time,x,y,z\n0,1,2,3\n", "at least two"),
+    ("time,x,y,z\n", "has no position"),
     ("a,b,c\n1,2,3\n4,5,6\n", "needs columns x and y"),
     ("time,x,y,z\n0,1,2,3\n1,oops,2,3\n", "non-numeric"),
 ])
@@ -38,3 +38,11 @@ def test_bad_trajectories(tmp_path, text, match):
     path.write_text(text)
     with pytest.raises(InputError, match=match):
         read_trajectory_csv(path)
+
+
+def test_one_position_is_a_static_scans_trajectory(tmp_path):
+    """A static scanner's trajectory is its one position: read, not refused."""
+    path = tmp_path / "traj.csv"
+    path.write_text("time,x,y,z\n0,1,2,3\n")
+    traj = read_trajectory_csv(path)
+    assert len(traj) == 1 and np.allclose(traj.xyz, [[1, 2, 3]])
