@@ -147,6 +147,23 @@ class ClassifierParams:
         was driven, so "under the trajectory" says nothing about the road, which is then found
         from the scan alone (the log says so). A vehicle covers more than this within a second.""",
         minimum=0, maximum=100, section="Sec. 3.1.5 (beyond the paper)")
+    walked_min_down_share: float = _param(
+        0.5, "Share of the street where a curb steps down from the scanner's ground", "",
+        """A scanner carried along a sidewalk (backpack, trolley, robot) walks on pedestrian ground:
+        across the street its ground steps DOWN a curb's height to the road, where a vehicle's
+        steps up. When on one side a curb steps down on at least this share of the stations
+        along the trajectory and no curb steps up on either side on more than
+        walked_max_up_share, the road is taken to lie beyond that curb (the log says so).""",
+        minimum=0, maximum=1, section="beyond the paper")
+    walked_max_up_share: float = _param(
+        0.2, "Largest share of the street where a curb steps up from the scanner's ground", "",
+        "See walked_min_down_share: a vehicle's trajectory has curbs rising on both sides.",
+        minimum=0, maximum=1, section="beyond the paper")
+    walked_road_offset_m: float = _param(
+        2.5, "How far beyond the stepped-down curb the road line runs", "m",
+        """The line that stands in for a vehicle's path runs this far beyond the curb that steps
+        down from the walked sidewalk: half a lane, inside the narrowest carriageway.""",
+        minimum=0.5, maximum=10, section="beyond the paper")
     street_axis_min_coherence: float = _param(
         0.3, "Coherence of the curbs' direction", "",
         """Without a driven trajectory the street's direction is taken from the ground's curb-like

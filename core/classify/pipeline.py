@@ -276,6 +276,7 @@ def _road_and_sidewalk(run, trajectory_xyz):
     params, xyz = run.params, run.xyz
     _, normal_r, _, count_r = seg.region_planes(xyz, run.labels)
     horizontal = geometric.tilt_deg(normal_r) <= params.horizontal_max_tilt_deg
+    trajectory_xyz = _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal)
     traj_xy, ground = _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r)
     # the curb profiles look at every horizontal surface, also sidewalks the split cut off
     ground_pts = horizontal[np.maximum(run.labels, 0)] & (run.labels >= 0)
@@ -299,6 +300,41 @@ def _road_and_sidewalk(run, trajectory_xyz):
                                           run.split_radius)
         run.labels, run.fixed, run.curb_lines = refined.labels, refined.fixed, refined.lines
         run.messages.append(refined.message)
+
+
+def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
+    """The trajectory, or a line on the road where the scanner walked along a sidewalk.
+
+    A vehicle drives on the carriageway: across the street its ground steps up a curb to
+    pedestrian ground. A scanner carried along a sidewalk sees the opposite, a curb stepping
+    down to the road. Where one side steps down along most of the street and no side steps
+    up, the road lies beyond that curb: a line ``walked_road_offset_m`` beyond it, parallel to
+    the walk and without heights, stands in for the vehicle's path (docs/method.md section 5).
+    """
+    params, xyz = run.params, run.xyz
+    if trajectory_xyz is None or len(trajectory_xyz) < 2:
+        return trajectory_xyz
+    traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
+    if float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1))) <= params.static_trajectory_max_m:
+        return trajectory_xyz
+    g = np.flatnonzero(horizontal[np.maximum(run.labels, 0)] & (run.labels >= 0))
+    s, t = curbs.trajectory_frame(xyz[g, :2], traj_xy)
+    up = curbs.find_curb_lines(s, t, xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
+    down = curbs.find_curb_lines(s, t, -xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
+    up_share = max(float(np.mean(up.found[side])) for side in (1, -1))
+    down_share = {side: float(np.mean(down.found[side])) for side in (1, -1)}
+    side = max(down_share, key=down_share.get)
+    if up_share > params.walked_max_up_share or down_share[side] < params.walked_min_down_share:
+        return trajectory_xyz
+    offset = float(np.nanmedian(down.at(side, s))) + params.walked_road_offset_m
+    tangent = np.gradient(traj_xy, axis=0)
+    tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-9)
+    left = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    road_line = traj_xy + side * offset * left
+    run.messages.append(f"the trajectory runs on pedestrian ground: a curb steps down from it on the "
+                        f"{'left' if side == 1 else 'right'} along {100 * down_share[side]:.0f} % of the street and "
+                        f"none steps up; the road is taken {offset:.1f} m to that side")
+    return np.column_stack([road_line, np.full(len(road_line), np.nan)])
 
 
 def _street_line(run, road_xy, ground_pts):

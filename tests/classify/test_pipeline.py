@@ -164,3 +164,20 @@ def test_without_a_trajectory_the_street_runs_along_its_curbs_not_along_the_scan
     assert any("along the curbs' height steps" in m for m in res.messages), res.messages
     scores = {s.name: s.f1 for s in evaluate(res.classification, truth).scores}
     assert scores["curb"] >= 92 and scores["road"] >= 99 and scores["sidewalk"] >= 99, scores
+
+
+def test_a_scanner_walked_along_a_sidewalk_finds_the_road_beyond_the_curb_it_steps_down():
+    """A backpack walked along a sidewalk: the ground under it is pedestrian, and across the
+    street a curb steps down to the road. The road is found beyond that curb, not under the walk."""
+    from urban_ground.core.synthetic import generate_random_scene
+
+    scene = generate_random_scene(140, place="sidewalk_scan")  # a tuned seed (bench/accuracy.py)
+    assert scene.objects["scene"]["scan"]["mode"] == "walk"
+    traj = scene.trajectory_xyz
+    mid = traj[len(traj) // 2, :2]
+    keep = np.linalg.norm(scene.xyz[:, :2] - mid, axis=1) < 12.0
+    near = np.linalg.norm(traj[:, :2] - mid, axis=1) < 12.0
+    res = classify_points(scene.xyz[keep], traj[near])
+    assert any("runs on pedestrian ground" in m for m in res.messages), res.messages
+    scores = {s.name: s.f1 for s in evaluate(res.classification, scene.truth[keep]).scores}
+    assert scores["road"] >= 90 and scores["sidewalk"] >= 90, scores
