@@ -152,12 +152,13 @@ class ClassifierParams:
         """A scanner carried along a sidewalk (backpack, trolley, robot) walks on pedestrian ground:
         across the street its ground steps DOWN a curb's height to the road, where a vehicle's
         steps up. When on one side a curb steps down on at least this share of the stations
-        along the trajectory and no curb steps up on either side on more than
-        walked_max_up_share, the road is taken to lie beyond that curb (the log says so).""",
+        along the trajectory and no curb rises from it nearer (walked_max_up_share), the road
+        is taken to lie beyond that curb (the log says so).""",
         minimum=0, maximum=1, section="beyond the paper")
     walked_max_up_share: float = _param(
         0.2, "Largest share of the street where a curb steps up from the scanner's ground", "",
-        "See walked_min_down_share: a vehicle's trajectory has curbs rising on both sides.",
+        "See walked_min_down_share: a curb that rises from the trajectory's ground on more than this share "
+        "of the street (on the other side, or nearer than the one stepping down) makes it a vehicle's.",
         minimum=0, maximum=1, section="beyond the paper")
     walked_road_offset_m: float = _param(
         2.5, "How far beyond the stepped-down curb the road line runs", "m",

@@ -321,12 +321,20 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
     s, t = curbs.trajectory_frame(xyz[g, :2], traj_xy)
     up = curbs.find_curb_lines(s, t, xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
     down = curbs.find_curb_lines(s, t, -xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
-    up_share = max(float(np.mean(up.found[side])) for side in (1, -1))
     down_share = {side: float(np.mean(down.found[side])) for side in (1, -1)}
     side = max(down_share, key=down_share.get)
-    if up_share > params.walked_max_up_share or down_share[side] < params.walked_min_down_share:
+    if down_share[side] < params.walked_min_down_share:
         return trajectory_xyz
-    offset = float(np.nanmedian(down.at(side, s))) + params.walked_road_offset_m
+    down_at = float(np.nanmedian(down.at(side, s)))
+    for up_side in (1, -1):
+        # a curb rising from the trajectory's ground on either side, nearer than the one
+        # that steps down: the trajectory is on the carriageway (the step down lies beyond
+        # the sidewalk), as a vehicle's is
+        if float(np.mean(up.found[up_side])) > params.walked_max_up_share:
+            up_at = float(np.nanmedian(up.at(up_side, s)))
+            if up_side != side or up_at < down_at:
+                return trajectory_xyz
+    offset = down_at + params.walked_road_offset_m
     tangent = np.gradient(traj_xy, axis=0)
     tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-9)
     left = np.column_stack([-tangent[:, 1], tangent[:, 0]])
