@@ -312,12 +312,17 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
     the walk and without heights, stands in for the vehicle's path (docs/method.md section 5).
     """
     params, xyz = run.params, run.xyz
-    if trajectory_xyz is None or len(trajectory_xyz) < 2:
+    if trajectory_xyz is None or len(trajectory_xyz) < 1:
         return trajectory_xyz
     traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
-    if float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1))) <= params.static_trajectory_max_m:
-        return trajectory_xyz
     g = np.flatnonzero(horizontal[np.maximum(run.labels, 0)] & (run.labels >= 0))
+    if float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1))) <= params.static_trajectory_max_m:
+        # a standing scanner: the line through it along the street (its curbs' direction)
+        traj_xy = _line_through(xyz, g, traj_xy[0], params)
+        if traj_xy is None:
+            return trajectory_xyz
+        s, _ = curbs.trajectory_frame(xyz[g, :2], traj_xy)
+        g = g[(s >= 0) & (s <= len(traj_xy) - 1)]  # the stretch it saw near itself (stations 1 m apart)
     s, t = curbs.trajectory_frame(xyz[g, :2], traj_xy)
     up = curbs.find_curb_lines(s, t, xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
     down = curbs.find_curb_lines(s, t, -xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
@@ -343,6 +348,25 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
                         f"{'left' if side == 1 else 'right'} along {100 * down_share[side]:.0f} % of the street and "
                         f"none steps up; the road is taken {offset:.1f} m to that side")
     return np.column_stack([road_line, np.full(len(road_line), np.nan)])
+
+
+def _line_through(xyz, g, position_xy, params, reach_m=2.0):
+    """A line through a standing scanner's *position_xy* along the curbs' direction, every
+    metre over the stretch where the ground within *reach_m* of it was seen, or None where
+    the curbs give no direction (the ground points *g*)."""
+    ground = np.zeros(len(xyz), dtype=bool)
+    ground[g] = True
+    steps = step_orientation(xyz, ground, min_step_m=params.min_curb_height_m)
+    if steps.along is None or steps.coherence < params.street_axis_min_coherence:
+        return None
+    rel = xyz[g, :2] - position_xy
+    u = rel @ steps.along
+    near = np.abs(rel @ np.array([-steps.along[1], steps.along[0]])) < reach_m
+    if near.sum() < 10:
+        return None
+    lo, hi = np.percentile(u[near], [2, 98])
+    stations = np.arange(np.floor(lo), np.ceil(hi) + 1.0, 1.0)
+    return position_xy + stations[:, None] * steps.along if len(stations) >= 2 else None
 
 
 def _street_line(run, road_xy, ground_pts):

@@ -181,3 +181,16 @@ def test_a_scanner_walked_along_a_sidewalk_finds_the_road_beyond_the_curb_it_ste
     assert any("runs on pedestrian ground" in m for m in res.messages), res.messages
     scores = {s.name: s.f1 for s in evaluate(res.classification, scene.truth[keep]).scores}
     assert scores["road"] >= 90 and scores["sidewalk"] >= 90, scores
+
+
+def test_a_standing_scanner_on_a_sidewalk_finds_the_road_beyond_the_curb_it_steps_down():
+    """A tripod standing on a sidewalk: its one position is no vehicle path; along the curbs'
+    direction through it a curb steps down to the road, which lies beyond it."""
+    from urban_ground.core.synthetic import generate_random_scene
+
+    scene = generate_random_scene(142, place="sidewalk_scan")  # a tuned seed (bench/accuracy.py)
+    assert scene.objects["scene"]["scan"]["mode"] == "static" and len(scene.trajectory_xyz) == 1
+    res = classify_points(scene.xyz, scene.trajectory_xyz)
+    assert any("runs on pedestrian ground" in m for m in res.messages), res.messages
+    scores = {s.name: s.f1 for s in evaluate(res.classification, scene.truth).scores}
+    assert scores["road"] >= 90 and scores["sidewalk"] >= 90, scores
