@@ -155,31 +155,9 @@ def scan(vertices, triangles, path_xyz, config=None, rng=None, start_time_s=0.0,
     ScanHits
     """
     config = config or ScannerConfig()
-    rng = np.random.default_rng() if rng is None else rng
-    cast = _raycaster(vertices, triangles)
-    spacing = config.speed_mps / config.line_rate_hz
-    stations, pos, tangent = resample_polyline(path_xyz, spacing)
-    times = start_time_s + stations / config.speed_mps
-    # Pulse angle theta measured in the scanning plane from straight down (0) through
-    # the right side (+90) and up (180); one full turn per profile.
-    theta = np.radians(np.arange(-180.0, 180.0, config.angular_step_deg))
-    n_theta = len(theta)
-    right = np.column_stack([tangent[:, 1], -tangent[:, 0]])
-
-    chunks = {k: [] for k in ("xyz", "tri", "time", "range", "cos", "angle", "head")}
-    profiles_per_batch = max(1, batch_rays // n_theta)
-    total = 2 * len(pos)
-    done = 0
-    for head, yaw_sign in ((1, 1.0), (2, -1.0)):
-        yaw = np.radians(config.head_yaw_deg) * yaw_sign
-        # lateral axis of the scanning plane: 'right' turned by the yaw about z
-        lat = (right * np.cos(yaw)[None] + tangent * np.sin(yaw)[None])
-        for start in range(0, len(pos), profiles_per_batch):
-            sl = slice(start, start + profiles_per_batch)
-            done += _cast_profiles(cast, pos[sl], lat[sl], times[sl], theta, head, config, rng, chunks)
-            if progress is not None:
-                progress(done / total)
-    return _collect(chunks, times, pos)
+    # two heads in an "X", the second's plane yawed the other way, over the full circle
+    return scan_heads(vertices, triangles, path_xyz, config, ((1, config.head_yaw_deg), (2, -config.head_yaw_deg)),
+                      rng=rng, start_time_s=start_time_s, batch_rays=batch_rays, progress=progress)
 
 
 def _raycaster(vertices, triangles):
