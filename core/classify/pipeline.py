@@ -96,6 +96,7 @@ class _Run:
     fixed: dict = None
     frame: tuple = None  # (station, offset, tangent) of every point along the trajectory
     curb_lines: object = None
+    steps: object = None  # street_axis.StepOrientation of the ground, once computed
     prelim: np.ndarray = None
     feat: geometric.RegionFeatures = None
     pairs: np.ndarray = None
@@ -276,10 +277,12 @@ def _road_and_sidewalk(run, trajectory_xyz):
     params, xyz = run.params, run.xyz
     _, normal_r, _, count_r = seg.region_planes(xyz, run.labels)
     horizontal = geometric.tilt_deg(normal_r) <= params.horizontal_max_tilt_deg
-    trajectory_xyz = _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal)
-    traj_xy, ground = _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r)
     # the curb profiles look at every horizontal surface, also sidewalks the split cut off
     ground_pts = horizontal[np.maximum(run.labels, 0)] & (run.labels >= 0)
+    trajectory_xyz, frame = _walked_on_pedestrian_ground(run, trajectory_xyz, ground_pts)
+    traj_xy, ground = _ground_under_vehicle(run, trajectory_xyz, horizontal, count_r)
+    if traj_xy is None:  # set aside (static, or no ground under it): its frame is no use
+        frame = None
     run.labels, road_regions = refine.road_sidewalk_refinement(
         xyz, run.labels, ground, trajectory_xyz if traj_xy is not None else np.zeros((0, 3)),
         params.k_variance, params.variance_threshold, run.split_radius, params.min_region_points,
@@ -294,7 +297,8 @@ def _road_and_sidewalk(run, trajectory_xyz):
     run.fixed = {int(r): "road" for r in road_regions}
     # the trajectory's frame (station, offset, direction) of every point, for curbs and ramps
     if params.curb_profiles or params.detect_ramps:
-        run.frame = curbs.trajectory_frame(xyz[:, :2], traj_xy, return_tangent=True)
+        # the walked test's frame where it is of this very trajectory
+        run.frame = frame if frame is not None else curbs.trajectory_frame(xyz[:, :2], traj_xy, return_tangent=True)
     if params.curb_profiles:
         refined = curb_profile_refinement(xyz, run.labels, ground_pts, road_regions, run.frame[:2], params, run.nb,
                                           run.split_radius)
@@ -302,7 +306,7 @@ def _road_and_sidewalk(run, trajectory_xyz):
         run.messages.append(refined.message)
 
 
-def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
+def _walked_on_pedestrian_ground(run, trajectory_xyz, ground_pts):
     """The trajectory, or a line on the road where the scanner walked along a sidewalk.
 
     A vehicle drives on the carriageway: across the street its ground steps up a curb to
@@ -310,26 +314,39 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
     down to the road. Where one side steps down along most of the street and no side steps
     up, the road lies beyond that curb: a line ``walked_road_offset_m`` beyond it, parallel to
     the walk and without heights, stands in for the vehicle's path (docs/method.md section 5).
+    A standing scanner is tested along the line through it in the curbs' direction.
+
+    Returns
+    -------
+    trajectory : ndarray (M, 3) or None, the trajectory to use
+    frame : tuple or None
+        (station, offset, tangent) of every point along the given trajectory where it was
+        computed here and is kept (a driven trajectory on the road), else None.
     """
     params, xyz = run.params, run.xyz
     if trajectory_xyz is None or len(trajectory_xyz) < 1:
-        return trajectory_xyz
+        return trajectory_xyz, None
     traj_xy = np.asarray(trajectory_xyz, dtype=np.float64)[:, :2]
-    g = np.flatnonzero(horizontal[np.maximum(run.labels, 0)] & (run.labels >= 0))
+    g = np.flatnonzero(ground_pts)
+    frame = None
     if float(np.max(np.linalg.norm(traj_xy - traj_xy[0], axis=1))) <= params.static_trajectory_max_m:
         # a standing scanner: the line through it along the street (its curbs' direction)
-        traj_xy = _line_through(xyz, g, traj_xy[0], params)
+        traj_xy = _line_through(run, g, traj_xy[0])
         if traj_xy is None:
-            return trajectory_xyz
-        s, _ = curbs.trajectory_frame(xyz[g, :2], traj_xy)
-        g = g[(s >= 0) & (s <= len(traj_xy) - 1)]  # the stretch it saw near itself (stations 1 m apart)
-    s, t = curbs.trajectory_frame(xyz[g, :2], traj_xy)
+            return trajectory_xyz, None
+        s, t = curbs.trajectory_frame(xyz[g, :2], traj_xy)
+        seen = (s >= 0) & (s <= len(traj_xy) - 1)  # the stretch it saw near itself (stations 1 m apart)
+        g, s, t = g[seen], s[seen], t[seen]
+    else:
+        # the whole cloud's frame, which the curb profiles and ramps reuse if the trajectory stays
+        frame = curbs.trajectory_frame(xyz[:, :2], traj_xy, return_tangent=True)
+        s, t = frame[0][g], frame[1][g]
     up = curbs.find_curb_lines(s, t, xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
     down = curbs.find_curb_lines(s, t, -xyz[g, 2], min_curb_height_m=params.min_curb_height_m)
     down_share = {side: float(np.mean(down.found[side])) for side in (1, -1)}
     side = max(down_share, key=down_share.get)
     if down_share[side] < params.walked_min_down_share:
-        return trajectory_xyz
+        return trajectory_xyz, frame
     down_at = float(np.nanmedian(down.at(side, s)))
     for up_side in (1, -1):
         # a curb rising from the trajectory's ground on either side, nearer than the one
@@ -338,7 +355,7 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
         if float(np.mean(up.found[up_side])) > params.walked_max_up_share:
             up_at = float(np.nanmedian(up.at(up_side, s)))
             if up_side != side or up_at < down_at:
-                return trajectory_xyz
+                return trajectory_xyz, frame
     offset = down_at + params.walked_road_offset_m
     tangent = np.gradient(traj_xy, axis=0)
     tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-9)
@@ -347,19 +364,26 @@ def _walked_on_pedestrian_ground(run, trajectory_xyz, horizontal):
     run.messages.append(f"the trajectory runs on pedestrian ground: a curb steps down from it on the "
                         f"{'left' if side == 1 else 'right'} along {100 * down_share[side]:.0f} % of the street and "
                         f"none steps up; the road is taken {offset:.1f} m to that side")
-    return np.column_stack([road_line, np.full(len(road_line), np.nan)])
+    return np.column_stack([road_line, np.full(len(road_line), np.nan)]), None
 
 
-def _line_through(xyz, g, position_xy, params, reach_m=2.0):
+def _steps(run, g):
+    """The orientation of the ground's curb steps (the ground points *g*), computed once a run."""
+    if run.steps is None:
+        ground = np.zeros(len(run.xyz), dtype=bool)
+        ground[g] = True
+        run.steps = step_orientation(run.xyz, ground, min_step_m=run.params.min_curb_height_m)
+    return run.steps
+
+
+def _line_through(run, g, position_xy, reach_m=2.0):
     """A line through a standing scanner's *position_xy* along the curbs' direction, every
     metre over the stretch where the ground within *reach_m* of it was seen, or None where
     the curbs give no direction (the ground points *g*)."""
-    ground = np.zeros(len(xyz), dtype=bool)
-    ground[g] = True
-    steps = step_orientation(xyz, ground, min_step_m=params.min_curb_height_m)
-    if steps.along is None or steps.coherence < params.street_axis_min_coherence:
+    steps = _steps(run, g)
+    if steps.along is None or steps.coherence < run.params.street_axis_min_coherence:
         return None
-    rel = xyz[g, :2] - position_xy
+    rel = run.xyz[g, :2] - position_xy
     u = rel @ steps.along
     near = np.abs(rel @ np.array([-steps.along[1], steps.along[0]])) < reach_m
     if near.sum() < 10:
@@ -372,7 +396,7 @@ def _line_through(xyz, g, position_xy, params, reach_m=2.0):
 def _street_line(run, road_xy, ground_pts):
     """Without a driven trajectory: a straight line along the street through the road part."""
     params = run.params
-    steps = step_orientation(run.xyz, ground_pts, min_step_m=params.min_curb_height_m)
+    steps = _steps(run, np.flatnonzero(ground_pts))
     along, source = street_direction(road_xy, steps, params.street_axis_min_coherence,
                                      params.street_axis_max_disagreement_deg)
     if source == "curbs":
